@@ -1,0 +1,21 @@
+# The controller library: model, problem, safety, selection, solvers. No SUMO here.
+add_library(clearance_controller
+  vehicle_model.cpp
+  tracking_error.cpp
+  safety_function.cpp
+  mpc_problem.cpp
+  object_geometry.cpp
+  object_selector.cpp
+  problem_json.cpp
+  receding_horizon_controller.cpp
+  solvers/solver.cpp
+  solvers/condensed_problem.cpp
+  solvers/dense_nlp.cpp
+  solvers/initial_guess.cpp
+  solvers/nlopt_solver.cpp
+  solvers/solver_factory.cpp
+)
+target_include_directories(clearance_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(clearance_controller
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
+  PRIVATE NLopt::nlopt)

@@ -1,0 +1,180 @@
+#include "mpc_problem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "input_error.h"
+
+namespace clearance {
+namespace {
+
+void RequireFinite(double value, const std::string& field) {
+  if (!std::isfinite(value)) throw InputError(fmt::format("{}: must be finite, got {}", field, value));
+}
+
+void RequireNonNegative(double value, const std::string& field) {
+  RequireFinite(value, field);
+  if (value < 0.0) throw InputError(fmt::format("{}: must be >= 0, got {}", field, value));
+}
+
+void RequirePositive(double value, const std::string& field) {
+  RequireFinite(value, field);
+  if (value <= 0.0) throw InputError(fmt::format("{}: must be > 0, got {}", field, value));
+}
+
+void RequireOrdered(double lo, double hi, const std::string& lo_field, const std::string& hi_field,
+                    const char* what) {
+  RequireFinite(lo, lo_field);
+  RequireFinite(hi, hi_field);
+  if (lo > hi) {
+    throw InputError(fmt::format("{} ({}) > {} ({}): {}", lo_field, lo, hi_field, hi, what));
+  }
+}
+
+void ValidateSideObject(const SideObject& o, const std::string& where, double s_target) {
+  RequireFinite(o.d_ref, where + ".d_ref");
+  RequireNonNegative(o.s_lon, where + ".s_lon");
+  if (o.s_lon > s_target) {
+    throw InputError(fmt::format("{}.s_lon: must be <= s_target ({}), got {}", where, s_target, o.s_lon));
+  }
+  o.safety.Validate(where);
+}
+
+}  // namespace
+
+void MpcProblem::Validate() const {
+  if (horizon.N < 1) throw InputError(fmt::format("horizon.N: must be >= 1, got {}", horizon.N));
+  RequirePositive(horizon.Ts, "horizon.Ts");
+
+  RequirePositive(vehicle.tau, "vehicle.tau");
+  RequireOrdered(vehicle.kappa_min, vehicle.kappa_max, "vehicle.kappa_min", "vehicle.kappa_max",
+                 "inverted curvature bounds");
+  RequireOrdered(vehicle.u_min, vehicle.u_max, "vehicle.u_min", "vehicle.u_max",
+                 "inverted input bounds");
+
+  const std::pair<const char*, double> weights_list[] = {
+      {"q_lat", weights.q_lat},         {"q_heading", weights.q_heading},
+      {"q_curvature", weights.q_curvature}, {"r_input", weights.r_input},
+      {"p_lat", weights.p_lat},         {"p_heading", weights.p_heading},
+      {"p_curvature", weights.p_curvature}, {"slack_linear", weights.slack_linear},
+      {"slack_quadratic", weights.slack_quadratic}};
+  for (const auto& [name, value] : weights_list) RequireNonNegative(value, std::string("weights.") + name);
+
+  RequireNonNegative(biasing.alpha, "biasing.alpha");
+  RequirePositive(biasing.s_target, "biasing.s_target");
+
+  for (int i = 0; i < kStateSize; ++i) RequireFinite(x0(i), fmt::format("x0[{}]", i));
+
+  if (static_cast<int>(stages.size()) != horizon.N + 1) {
+    throw InputError(fmt::format("stages: must have N+1 = {} entries, got {}", horizon.N + 1,
+                                 stages.size()));
+  }
+  for (size_t k = 0; k < stages.size(); ++k) {
+    const Stage& st = stages[k];
+    const std::string where = fmt::format("stages[{}]", k);
+    RequireNonNegative(st.v, where + ".v");
+    RequireFinite(st.ref.x, where + ".ref[0]");
+    RequireFinite(st.ref.y, where + ".ref[1]");
+    RequireFinite(st.ref.theta, where + ".ref[2]");
+    RequireFinite(st.ref.kappa, where + ".ref[3]");
+    RequireOrdered(st.e_lat_min, st.e_lat_max, where + ".e_lat_min", where + ".e_lat_max",
+                   "inverted tube");
+    if (st.left) ValidateSideObject(*st.left, where + ".left", biasing.s_target);
+    if (st.right) ValidateSideObject(*st.right, where + ".right", biasing.s_target);
+  }
+}
+
+std::vector<State> Rollout(const MpcProblem& problem, const Eigen::VectorXd& u) {
+  const int N = problem.N();
+  std::vector<State> x(N + 1);
+  x[0] = problem.x0;
+  for (int k = 0; k < N; ++k) {
+    x[k + 1] = Rk4Step(x[k], u(k), problem.stages[k].v, problem.vehicle.tau, problem.horizon.Ts);
+  }
+  return x;
+}
+
+Eigen::VectorXd LateralErrors(const MpcProblem& problem, const std::vector<State>& x) {
+  Eigen::VectorXd e(x.size());
+  for (size_t k = 0; k < x.size(); ++k) e(k) = ComputeTrackingError(x[k], problem.stages[k].ref).lateral;
+  return e;
+}
+
+double SafetyUpperBound(const MpcProblem& problem, int k, double e_lat) {
+  const Stage& st = problem.stages[k];
+  const double st_target = problem.biasing.s_target;
+  double bound = st_target;
+  if (st.left) bound = std::min(bound, st.left->safety.Value(st.left->d_ref - e_lat, st_target) + st.left->s_lon);
+  if (st.right) bound = std::min(bound, st.right->safety.Value(st.right->d_ref + e_lat, st_target) + st.right->s_lon);
+  return bound;
+}
+
+DecisionVariables CompleteDecisionVariables(const MpcProblem& problem, const Eigen::VectorXd& u) {
+  const int N = problem.N();
+  const std::vector<State> x = Rollout(problem, u);
+  DecisionVariables z;
+  z.u = u;
+  z.s = Eigen::VectorXd::Constant(N + 1, problem.biasing.s_target);
+  z.slack.resize(N + 1);
+  for (int k = 0; k <= N; ++k) {
+    const Stage& st = problem.stages[k];
+    const double e = ComputeTrackingError(x[k], st.ref).lateral;
+    z.slack(k) = std::max({0.0, e - st.e_lat_max, st.e_lat_min - e});
+    if (problem.biasing.enabled) z.s(k) = SafetyUpperBound(problem, k, e);
+  }
+  return z;
+}
+
+double EvaluateCost(const MpcProblem& problem, const DecisionVariables& z) {
+  const int N = problem.N();
+  const Weights& w = problem.weights;
+  const std::vector<State> x = Rollout(problem, z.u);
+  double J = 0.0;
+  for (int k = 0; k <= N; ++k) {
+    const TrackingError e = ComputeTrackingError(x[k], problem.stages[k].ref);
+    if (k < N) {
+      J += w.q_lat * e.lateral * e.lateral + w.q_heading * e.heading * e.heading +
+           w.q_curvature * e.curvature * e.curvature + w.r_input * z.u(k) * z.u(k);
+    } else {
+      J += w.p_lat * e.lateral * e.lateral + w.p_heading * e.heading * e.heading +
+           w.p_curvature * e.curvature * e.curvature;
+    }
+    J += w.slack_linear * z.slack(k) + w.slack_quadratic * z.slack(k) * z.slack(k);
+    if (problem.biasing.enabled) {
+      const double ds = z.s(k) - problem.biasing.s_target;
+      J += problem.biasing.alpha * ds * ds;
+    }
+  }
+  return J;
+}
+
+double ConstraintViolation(const MpcProblem& problem, const DecisionVariables& z) {
+  const int N = problem.N();
+  const VehicleLimits& lim = problem.vehicle;
+  const std::vector<State> x = Rollout(problem, z.u);
+  double worst = 0.0;
+  auto above = [&worst](double value, double bound) { worst = std::max(worst, value - bound); };
+  for (int k = 0; k < N; ++k) {
+    above(z.u(k), lim.u_max);
+    above(lim.u_min, z.u(k));
+  }
+  for (int k = 0; k <= N; ++k) {
+    const Stage& st = problem.stages[k];
+    const double e = ComputeTrackingError(x[k], st.ref).lateral;
+    if (k >= 1) {
+      above(x[k](kKappa), lim.kappa_max);
+      above(lim.kappa_min, x[k](kKappa));
+    }
+    above(0.0, z.slack(k));
+    above(e, st.e_lat_max + z.slack(k));
+    above(st.e_lat_min - z.slack(k), e);
+    if (problem.biasing.enabled) above(z.s(k), SafetyUpperBound(problem, k, e));
+  }
+  if (!z.u.allFinite() || !z.s.allFinite() || !z.slack.allFinite()) return INFINITY;
+  return worst;
+}
+
+}  // namespace clearance

@@ -1,0 +1,116 @@
+#pragma once
+// One instance of the lateral MPC problem (FORMULATION.md, "The optimal control problem"):
+//
+//   min  Σ_{k<N} [q_lat e_k² + q_heading Δθ_k² + q_curvature Δκ_k² + r_input u_k²]
+//        + p_lat e_N² + p_heading Δθ_N² + p_curvature Δκ_N²
+//        + Σ_{k≤N} [slack_linear ε_k + slack_quadratic ε_k²] + α Σ_{k≤N} (s_k − s_target)²
+//   s.t. x_0 = measured state, x_{k+1} = RK4(x_k, u_k, v_k, Ts)
+//        u_min ≤ u_k ≤ u_max (k < N),   κ_min ≤ κ_k ≤ κ_max (1 ≤ k ≤ N)
+//        e_min,k − ε_k ≤ e_k ≤ e_max,k + ε_k,  ε_k ≥ 0
+//        s_k ≤ f_s(d_right,k + e_k) + s_lon_right,k   (where a right object is selected)
+//        s_k ≤ f_s(d_left,k  − e_k) + s_lon_left,k    (where a left object is selected)
+//
+// The struct holds data only; the functions below evaluate it. It knows nothing of SUMO.
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "safety_function.h"
+#include "tracking_error.h"
+#include "vehicle_model.h"
+
+namespace clearance {
+
+struct Horizon {
+  int N = 60;        ///< number of stages (inputs); states k = 0..N
+  double Ts = 0.05;  ///< stage length [s]
+};
+
+struct VehicleLimits {
+  double tau = 0.25;         ///< curvature lag [s]
+  double kappa_min = -0.2;   ///< [1/m]
+  double kappa_max = 0.2;    ///< [1/m]
+  double u_min = -0.3;       ///< [1/(m·s)]
+  double u_max = 0.3;        ///< [1/(m·s)]
+};
+
+struct Weights {
+  double q_lat = 1.0;
+  double q_heading = 1.0;
+  double q_curvature = 0.1;
+  double r_input = 1.0;
+  double p_lat = 5.0;
+  double p_heading = 5.0;
+  double p_curvature = 0.5;
+  double slack_linear = 50.0;
+  double slack_quadratic = 500.0;
+};
+
+struct BiasingSettings {
+  bool enabled = false;
+  double alpha = 5.0;     ///< weight of the safety term
+  double s_target = 1.0;  ///< target safety
+};
+
+/// The most constraining object on one side at one stage, as the selector hands it over.
+struct SideObject {
+  double d_ref = 0.0;     ///< lateral gap from the reference footprint to the object [m]
+  double s_lon = 0.0;     ///< longitudinal safety f_lon(d_lon), in [0, s_target]
+  LateralSafety safety;   ///< f_s parameters of the object's class
+};
+
+struct Stage {
+  double v = 0.0;  ///< predicted speed [m/s]
+  ReferencePose ref;
+  double e_lat_min = -1.0;  ///< tube, right bound [m] (lateral error, + is left)
+  double e_lat_max = 1.0;   ///< tube, left bound [m]
+  std::optional<SideObject> left;
+  std::optional<SideObject> right;
+};
+
+struct MpcProblem {
+  Horizon horizon;
+  VehicleLimits vehicle;
+  Weights weights;
+  BiasingSettings biasing;
+  State x0 = State::Zero();
+  std::vector<Stage> stages;  ///< N+1 entries, stage k at time k·Ts
+
+  /// Throws InputError naming the field (and stage index) of the first thing that is wrong:
+  /// N < 1, Ts ≤ 0, non-finite numbers, negative weights, inverted bounds or tube, wrong
+  /// number of stages, negative speeds, bad safety parameters.
+  void Validate() const;
+
+  int N() const { return horizon.N; }
+};
+
+/// Decision variables of the OCP; s and slack have N+1 entries, u has N.
+struct DecisionVariables {
+  Eigen::VectorXd u;
+  Eigen::VectorXd s;
+  Eigen::VectorXd slack;
+};
+
+/// The N+1 states reached from x0 under u.
+std::vector<State> Rollout(const MpcProblem& problem, const Eigen::VectorXd& u);
+
+/// Lateral errors e_0..e_N of a state sequence.
+Eigen::VectorXd LateralErrors(const MpcProblem& problem, const std::vector<State>& x);
+
+/// Upper bound on s_k from the selected objects at stage k given e_k (s_target if none).
+double SafetyUpperBound(const MpcProblem& problem, int k, double e_lat);
+
+/// For a given u, the s and slack that minimize the cost: ε_k = max(0, tube violation),
+/// s_k = min(s_target, object bounds). Exactly feasible for the soft constraints.
+DecisionVariables CompleteDecisionVariables(const MpcProblem& problem, const Eigen::VectorXd& u);
+
+/// J at (u, s, slack) by the formula above (the α term only when biasing is enabled).
+double EvaluateCost(const MpcProblem& problem, const DecisionVariables& z);
+
+/// Largest violation of any constraint (input and curvature bounds, tube with slack, slack ≥ 0,
+/// safety) at z; 0 when feasible.
+double ConstraintViolation(const MpcProblem& problem, const DecisionVariables& z);
+
+}  // namespace clearance

@@ -1,0 +1,88 @@
+#include "object_geometry.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "input_error.h"
+
+namespace clearance {
+namespace {
+
+struct Extent {
+  double lon_min, lon_max, lat_min, lat_max;
+};
+
+// Extent of `box` in the frame with origin (ox, oy) and longitudinal axis at angle `theta`.
+Extent ExtentIn(const OrientedBox& box, double ox, double oy, double theta) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  const double bc = std::cos(box.heading), bs = std::sin(box.heading);
+  Extent e{INFINITY, -INFINITY, INFINITY, -INFINITY};
+  for (const double fl : {-0.5, 0.5}) {
+    for (const double fw : {-0.5, 0.5}) {
+      const double px = box.x + fl * box.length * bc - fw * box.width * bs - ox;
+      const double py = box.y + fl * box.length * bs + fw * box.width * bc - oy;
+      const double lon = px * c + py * s;
+      const double lat = -px * s + py * c;
+      e.lon_min = std::min(e.lon_min, lon);
+      e.lon_max = std::max(e.lon_max, lon);
+      e.lat_min = std::min(e.lat_min, lat);
+      e.lat_max = std::max(e.lat_max, lat);
+    }
+  }
+  return e;
+}
+
+}  // namespace
+
+const char* ToString(ObjectClass c) {
+  switch (c) {
+    case ObjectClass::kPedestrian: return "pedestrian";
+    case ObjectClass::kCyclist: return "cyclist";
+    case ObjectClass::kCar: return "car";
+    case ObjectClass::kStatic: return "static";
+  }
+  return "unknown";
+}
+
+ObjectClass ObjectClassFromString(const std::string& name) {
+  for (ObjectClass c : kObjectClasses) {
+    if (name == ToString(c)) return c;
+  }
+  throw InputError(fmt::format("unknown object class '{}' (known: pedestrian, cyclist, car, static)", name));
+}
+
+OrientedBox EgoFootprint::At(double x, double y, double heading) const {
+  const double offset = 0.5 * length - rear_overhang;  // rear axle → box centre
+  return {x + offset * std::cos(heading), y + offset * std::sin(heading), heading, length, width};
+}
+
+ObjectGap ComputeGap(const ReferencePose& ref, const EgoFootprint& ego, const OrientedBox& object) {
+  const Extent e = ExtentIn(object, ref.x, ref.y, ref.theta);
+  ObjectGap gap;
+  const double lat_centre = 0.5 * (e.lat_min + e.lat_max);
+  gap.side = lat_centre >= 0.0 ? Side::kLeft : Side::kRight;
+  const double half_width = 0.5 * ego.width;
+  gap.d_ref = gap.side == Side::kLeft ? e.lat_min - half_width : -half_width - e.lat_max;
+  if (e.lon_min > ego.front()) {
+    gap.d_lon = e.lon_min - ego.front();
+  } else if (e.lon_max < -ego.rear_overhang) {
+    gap.d_lon = e.lon_max + ego.rear_overhang;
+  } else {
+    gap.d_lon = 0.0;
+  }
+  return gap;
+}
+
+BoxSeparation Separation(const OrientedBox& a, const OrientedBox& b) {
+  const Extent e = ExtentIn(b, a.x, a.y, a.heading);
+  BoxSeparation out;
+  const double hl = 0.5 * a.length, hw = 0.5 * a.width;
+  out.longitudinal_overlap = e.lon_max >= -hl && e.lon_min <= hl;
+  out.lateral = std::max({0.0, e.lat_min - hw, -hw - e.lat_max});
+  return out;
+}
+
+}  // namespace clearance

@@ -1,0 +1,60 @@
+#pragma once
+// Gaps between the ego footprint placed on the reference and an object's footprint
+// (FORMULATION.md, "Safety functions": d_ref and d_lon, both net of both footprints).
+
+#include <string>
+
+#include "tracking_error.h"
+
+namespace clearance {
+
+enum class ObjectClass { kPedestrian, kCyclist, kCar, kStatic };
+constexpr ObjectClass kObjectClasses[] = {ObjectClass::kPedestrian, ObjectClass::kCyclist,
+                                          ObjectClass::kCar, ObjectClass::kStatic};
+
+/// "pedestrian", "cyclist", "car", "static".
+const char* ToString(ObjectClass c);
+/// Inverse of ToString; InputError for an unknown name.
+ObjectClass ObjectClassFromString(const std::string& name);
+
+/// A rectangle: centre [m], heading [rad, CCW from +x], length along the heading, width [m].
+struct OrientedBox {
+  double x = 0.0;
+  double y = 0.0;
+  double heading = 0.0;
+  double length = 0.0;
+  double width = 0.0;
+};
+
+/// The ego's rectangle relative to its reference point (the rear-axle centre).
+struct EgoFootprint {
+  double length = 4.084;        ///< [m] (Renault Zoe)
+  double width = 1.730;         ///< [m]
+  double rear_overhang = 0.658; ///< rear-axle centre to rear bumper [m]
+
+  double front() const { return length - rear_overhang; }  ///< rear axle to front bumper [m]
+  /// The rectangle with the rear-axle centre at pose (x, y, heading).
+  OrientedBox At(double x, double y, double heading) const;
+};
+
+enum class Side { kLeft, kRight };
+
+struct ObjectGap {
+  Side side = Side::kLeft;  ///< side of the object's centre relative to the reference
+  double d_ref = 0.0;       ///< lateral gap to the ego footprint on the reference [m]; < 0 overlaps
+  double d_lon = 0.0;       ///< longitudinal gap [m]: > 0 ahead, < 0 behind, 0 while overlapping
+};
+
+/// Gaps from the ego footprint at `ref` to `object`, measured in the reference's axes
+/// (longitudinal along θ̄, lateral to its left) over the object's corners.
+ObjectGap ComputeGap(const ReferencePose& ref, const EgoFootprint& ego, const OrientedBox& object);
+
+/// Lateral gap between two boxes in the axes of `a` (0 when their lateral extents overlap), and
+/// whether they overlap longitudinally in those axes. Used to measure passing clearance.
+struct BoxSeparation {
+  double lateral = 0.0;
+  bool longitudinal_overlap = false;
+};
+BoxSeparation Separation(const OrientedBox& a, const OrientedBox& b);
+
+}  // namespace clearance

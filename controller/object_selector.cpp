@@ -1,0 +1,50 @@
+#include "object_selector.h"
+
+#include <fmt/format.h>
+
+#include "input_error.h"
+
+namespace clearance {
+
+void SafetySettings::Validate(const std::string& where) const {
+  for (ObjectClass c : kObjectClasses) For(c).Validate(fmt::format("{}.{}", where, ToString(c)));
+  longitudinal.Validate(where + ".longitudinal");
+}
+
+std::vector<StageSelection> SelectObjects(const std::vector<ReferencePose>& refs, const EgoFootprint& ego,
+                                          const std::vector<PredictedObject>& objects,
+                                          const SafetySettings& safety, double s_target) {
+  std::vector<StageSelection> out(refs.size());
+  for (size_t k = 0; k < refs.size(); ++k) {
+    double best_left = s_target, best_right = s_target;
+    for (size_t i = 0; i < objects.size(); ++i) {
+      const PredictedObject& o = objects[i];
+      if (k >= o.footprints.size()) continue;
+      const ObjectGap gap = ComputeGap(refs[k], ego, o.footprints[k]);
+      const LateralSafety& f = safety.For(o.object_class);
+      const double s_lon = safety.longitudinal.Value(gap.d_lon, s_target);
+      const double value = f.Value(gap.d_ref, s_target) + s_lon;
+      double& best = gap.side == Side::kLeft ? best_left : best_right;
+      if (value >= best) continue;
+      best = value;
+      const SideObject chosen{gap.d_ref, s_lon, f};
+      if (gap.side == Side::kLeft) {
+        out[k].left = chosen;
+        out[k].left_object = static_cast<int>(i);
+      } else {
+        out[k].right = chosen;
+        out[k].right_object = static_cast<int>(i);
+      }
+    }
+  }
+  return out;
+}
+
+void ApplySelection(const std::vector<StageSelection>& selection, MpcProblem* problem) {
+  for (size_t k = 0; k < selection.size() && k < problem->stages.size(); ++k) {
+    problem->stages[k].left = selection[k].left;
+    problem->stages[k].right = selection[k].right;
+  }
+}
+
+}  // namespace clearance

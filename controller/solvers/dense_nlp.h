@@ -1,0 +1,57 @@
+#pragma once
+// The OCP as a dense nonlinear program over z = [u (N) | ε at working tube stages | s at
+// selected stages]:
+//
+//   min f(z)  s.t.  c(z) ≤ 0,  lb ≤ z ≤ ub
+//
+// with the states eliminated by single shooting (CondensedProblem). s variables exist only at
+// stages where an object is selected and biasing is on (elsewhere s_k = s_target at zero cost).
+// Rows of c: tube upper and lower and their slack ε_k at the stages of the tube working set,
+// curvature upper and lower at the stages of the curvature working set (linear in u), one safety
+// row per selected object. Gradients are analytic.
+//
+// The working sets let a backend solve with only the constraints that can be active and add
+// the others when the solution violates them (constraint generation): a relaxation whose
+// solution is feasible for the full problem is a solution of the full problem. By default
+// every stage is in both sets.
+
+#include <vector>
+
+#include "condensed_problem.h"
+#include "solver.h"
+
+namespace clearance {
+
+class DenseNlp {
+ public:
+  explicit DenseNlp(const MpcProblem& problem);
+  /// `tube_stages` ⊆ {0..N}, `curvature_stages` ⊆ {1..N}, both ascending.
+  DenseNlp(const MpcProblem& problem, std::vector<int> tube_stages, std::vector<int> curvature_stages);
+
+  int n() const { return n_; }
+  int m() const { return m_; }
+  int N() const { return N_; }
+
+  /// z from complete decision variables, and the variable bounds.
+  std::vector<double> Pack(const DecisionVariables& z) const;
+  void Bounds(std::vector<double>* lb, std::vector<double>* ub) const;
+
+  /// f(z); gradient (length n) when non-null.
+  double Objective(const double* z, double* gradient);
+  /// c(z) (length m); Jacobian (m × n, row-major) when non-null.
+  void Constraints(const double* z, double* c, double* jacobian);
+
+ private:
+  int slack(int j) const { return N_ + j; }
+  int s(int j) const { return N_ + static_cast<int>(tube_.size()) + j; }
+
+  CondensedProblem condensed_;
+  const MpcProblem& problem_;
+  int N_;
+  std::vector<int> tube_;       // stage of each slack variable / pair of tube rows
+  std::vector<int> curvature_;  // stage of each pair of curvature rows
+  std::vector<int> s_stage_;    // stage of each s variable
+  int n_, m_;
+};
+
+}  // namespace clearance

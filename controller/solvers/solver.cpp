@@ -1,0 +1,90 @@
+#include "solver.h"
+
+#include <chrono>
+
+#include <fmt/format.h>
+
+#include "../input_error.h"
+#include "initial_guess.h"
+
+namespace clearance {
+
+const char* ToString(SolverStatus status) {
+  switch (status) {
+    case SolverStatus::kNotSolved: return "not_solved";
+    case SolverStatus::kConverged: return "converged";
+    case SolverStatus::kMaxIterations: return "max_iterations";
+    case SolverStatus::kFailed: return "failed";
+  }
+  return "unknown";
+}
+
+bool SolverResult::Usable(double tolerance) const {
+  return (status == SolverStatus::kConverged || status == SolverStatus::kMaxIterations) &&
+         z.u.size() > 0 && z.u.allFinite() && std::isfinite(cost) &&
+         constraint_violation <= tolerance;
+}
+
+std::string SolverResult::Report() const {
+  return fmt::format("{}: {} cost={:.9g} violation={:.3g} iterations={} time={:.3f} ms{}{}", solver,
+                     ToString(status), cost, constraint_violation, iterations, solve_time * 1e3,
+                     message.empty() ? "" : " ", message);
+}
+
+void SolverOptions::Validate() const {
+  if (max_iterations < 1) {
+    throw InputError(fmt::format("solver.max_iterations: must be >= 1, got {}", max_iterations));
+  }
+  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
+    throw InputError(fmt::format("solver.tolerance: must be finite and > 0, got {}", tolerance));
+  }
+}
+
+SolverResult Solver::Solve(const MpcProblem& problem, const DecisionVariables* warm_start) {
+  problem.Validate();
+  const int N = problem.N();
+  Eigen::VectorXd u0;
+  if (warm_start != nullptr && warm_start->u.size() == N && warm_start->u.allFinite()) {
+    u0 = warm_start->u;
+  } else {
+    u0 = FeedbackInitialGuess(problem);
+  }
+  u0 = u0.cwiseMax(problem.vehicle.u_min).cwiseMin(problem.vehicle.u_max);
+
+  const auto start = std::chrono::steady_clock::now();
+  const DecisionVariables initial = CompleteDecisionVariables(problem, u0);
+  BackendResult backend = DoSolve(problem, initial);
+
+  SolverResult result;
+  result.solver = Name();
+  result.iterations = backend.iterations;
+  result.message = backend.message;
+  result.status = backend.status;
+  if (backend.u.size() != N || !backend.u.allFinite()) {
+    result.status = SolverStatus::kFailed;
+    if (result.message.empty()) result.message = "backend returned no finite input";
+    backend.u = u0;
+  }
+  result.z = CompleteDecisionVariables(problem, backend.u);
+  result.x = Rollout(problem, result.z.u);
+  result.e_lat = LateralErrors(problem, result.x);
+  result.cost = EvaluateCost(problem, result.z);
+  result.constraint_violation = ConstraintViolation(problem, result.z);
+  result.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+DecisionVariables ShiftedWarmStart(const DecisionVariables& previous) {
+  auto shift = [](const Eigen::VectorXd& v) {
+    Eigen::VectorXd out = v;
+    const Eigen::Index n = v.size();
+    if (n > 1) {
+      out.head(n - 1) = v.tail(n - 1);
+      out(n - 1) = v(n - 1);
+    }
+    return out;
+  };
+  return {shift(previous.u), shift(previous.s), shift(previous.slack)};
+}
+
+}  // namespace clearance

@@ -1,0 +1,16 @@
+#pragma once
+// Subcommands of the `clearance` program. Each Add*Command registers itself on the app and
+// sets `*run` to the function that executes it; the function returns the exit status
+// (0 ok, 1 run-time failure, 2 bad input).
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace clearance::cli {
+
+using Runner = std::function<int()>;
+
+void AddSolveCommand(CLI::App& app, Runner* run);
+
+}  // namespace clearance::cli
