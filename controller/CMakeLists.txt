@@ -14,8 +14,9 @@ add_library(clearance_controller
   solvers/initial_guess.cpp
   solvers/nlopt_solver.cpp
   solvers/solver_factory.cpp
+  solvers/ipopt_solver.cpp
 )
 target_include_directories(clearance_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(clearance_controller
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
-  PRIVATE NLopt::nlopt)
+  PRIVATE NLopt::nlopt PkgConfig::IPOPT)
