@@ -21,3 +21,12 @@ add_test(NAME cli_solve COMMAND ${CMAKE_COMMAND}
   -DCLEARANCE=$<TARGET_FILE:clearance> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_solve
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_solve_test.cmake)
+
+# Harness tests (metrics, outputs, figures, reports): no SUMO needed.
+add_executable(sim_tests
+  test_main.cpp
+  test_metrics.cpp
+  test_run_outputs.cpp
+)
+target_link_libraries(sim_tests PRIVATE clearance_sim Catch2::Catch2 fmt::fmt)
+catch_discover_tests(sim_tests)
