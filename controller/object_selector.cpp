@@ -9,6 +9,9 @@ namespace clearance {
 void SafetySettings::Validate(const std::string& where) const {
   for (ObjectClass c : kObjectClasses) For(c).Validate(fmt::format("{}.{}", where, ToString(c)));
   longitudinal.Validate(where + ".longitudinal");
+  if (!(drop_tolerance >= 0.0 && drop_tolerance < 1.0)) {
+    throw InputError(fmt::format("{}.drop_tolerance: must be in [0, 1), got {}", where, drop_tolerance));
+  }
 }
 
 std::vector<StageSelection> SelectObjects(const std::vector<ReferencePose>& refs, const EgoFootprint& ego,
@@ -16,7 +19,8 @@ std::vector<StageSelection> SelectObjects(const std::vector<ReferencePose>& refs
                                           const SafetySettings& safety, double s_target) {
   std::vector<StageSelection> out(refs.size());
   for (size_t k = 0; k < refs.size(); ++k) {
-    double best_left = s_target, best_right = s_target;
+    const double threshold = (1.0 - safety.drop_tolerance) * s_target;
+    double best_left = threshold, best_right = threshold;
     for (size_t i = 0; i < objects.size(); ++i) {
       const PredictedObject& o = objects[i];
       if (k >= o.footprints.size()) continue;

@@ -1,7 +1,7 @@
 #pragma once
 // The paper's "most constraining object" rule (FORMULATION.md, "Object selection"): at each
 // stage and side, among the objects on that side, the one minimizing f_s(d_ref) + s_lon;
-// objects whose value is ≥ s_target are too far to matter and dropped.
+// objects whose value is ≥ s_target are too far to matter and dropped (up to drop_tolerance).
 
 #include <array>
 #include <optional>
@@ -25,6 +25,10 @@ struct SafetySettings {
   std::array<LateralSafety, 4> lateral = {LateralSafety{3.0, 1.2}, LateralSafety{3.0, 1.2},
                                           LateralSafety{3.0, 0.9}, LateralSafety{3.0, 0.7}};
   LongitudinalSafety longitudinal;
+  /// Objects with f_s(d_ref) + s_lon ≥ (1 − drop_tolerance)·s_target are dropped. The sigmoid
+  /// only approaches s_target asymptotically, so the literal rule (≥ s_target) would keep every
+  /// object on the map; the bound such an object imposes costs at most α·(drop_tolerance·s_target)².
+  double drop_tolerance = 1e-3;
 
   const LateralSafety& For(ObjectClass c) const { return lateral[static_cast<int>(c)]; }
   LateralSafety& For(ObjectClass c) { return lateral[static_cast<int>(c)]; }

@@ -17,7 +17,7 @@ Eigen::VectorXd SomeInput(int N) {
 
 }  // namespace
 
-TEST_CASE("Condensed gradients of e, heading and curvature match finite differences") {
+TEST_CASE("Condensed gradients of e - heading and curvature match finite differences") {
   const MpcProblem p = LoadProblemFile(DataPath("s_curve_biasing.json"));
   const int N = p.N();
   const Eigen::VectorXd u = SomeInput(N);

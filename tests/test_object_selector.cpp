@@ -1,1 +1,104 @@
 #include <catch2/catch.hpp>
+
+#include "object_selector.h"
+
+using namespace clearance;
+
+namespace {
+
+// A 4 m × 2 m ego whose rear axle is 1 m from its rear bumper: front bumper 3 m ahead.
+const EgoFootprint kEgo{4.0, 2.0, 1.0};
+const ReferencePose kOrigin{0.0, 0.0, 0.0, 0.0};
+
+OrientedBox Box(double x, double y, double heading, double length, double width) {
+  return {x, y, heading, length, width};
+}
+
+}  // namespace
+
+TEST_CASE("Gap to an object beside the ego on the left") {
+  const ObjectGap g = ComputeGap(kOrigin, kEgo, Box(1.0, 2.5, 0.0, 1.0, 1.0));
+  CHECK(g.side == Side::kLeft);
+  CHECK(g.d_ref == Approx(1.0));  // object from y = 2, ego edge at y = 1
+  CHECK(g.d_lon == 0.0);
+}
+
+TEST_CASE("Gap to an object on the right - ahead and behind") {
+  const ObjectGap right = ComputeGap(kOrigin, kEgo, Box(0.0, -2.0, 0.0, 1.0, 1.0));
+  CHECK(right.side == Side::kRight);
+  CHECK(right.d_ref == Approx(0.5));  // object up to y = −1.5, ego edge at −1
+  const ObjectGap ahead = ComputeGap(kOrigin, kEgo, Box(10.0, 2.0, 0.0, 1.0, 1.0));
+  CHECK(ahead.d_lon == Approx(6.5));  // 9.5 − 3
+  const ObjectGap behind = ComputeGap(kOrigin, kEgo, Box(-5.0, 2.0, 0.0, 1.0, 1.0));
+  CHECK(behind.d_lon == Approx(-3.5));  // −4.5 − (−1)
+}
+
+TEST_CASE("Gap accounts for the object's orientation and the reference heading") {
+  // A 2 m × 1 m box turned 90°: its length now spans y ∈ [2, 4].
+  CHECK(ComputeGap(kOrigin, kEgo, Box(0.0, 3.0, M_PI / 2, 2.0, 1.0)).d_ref == Approx(1.0));
+  // Reference heading north at (5, 5): a box 3 m to the east is on its right.
+  const ReferencePose north{5.0, 5.0, M_PI / 2, 0.0};
+  const ObjectGap g = ComputeGap(north, kEgo, Box(8.0, 5.0, 0.0, 1.0, 1.0));
+  CHECK(g.side == Side::kRight);
+  CHECK(g.d_ref == Approx(1.5));  // lateral −3 ± 0.5, ego edge at −1
+  CHECK(g.d_lon == 0.0);
+}
+
+TEST_CASE("Passing separation between two boxes") {
+  const OrientedBox ego = kEgo.At(0.0, 0.0, 0.0);  // centre at x = 1
+  const BoxSeparation beside = Separation(ego, Box(1.0, 2.5, 0.0, 1.0, 1.0));
+  CHECK(beside.longitudinal_overlap);
+  CHECK(beside.lateral == Approx(1.0));
+  CHECK_FALSE(Separation(ego, Box(10.0, 2.5, 0.0, 1.0, 1.0)).longitudinal_overlap);
+  CHECK(Separation(ego, Box(1.0, 0.5, 0.0, 1.0, 1.0)).lateral == 0.0);  // overlapping
+}
+
+TEST_CASE("The most constraining object per side is selected - far ones dropped") {
+  SafetySettings safety;
+  safety.For(ObjectClass::kPedestrian) = LateralSafety{3.0, 1.2};
+  safety.For(ObjectClass::kStatic) = LateralSafety{3.0, 0.5};
+  const std::vector<ReferencePose> refs(3, kOrigin);
+  auto object = [](const char* id, ObjectClass c, OrientedBox b) {
+    return PredictedObject{id, c, std::vector<OrientedBox>(3, b)};
+  };
+  const std::vector<PredictedObject> objects = {
+      // Pedestrian 1.0 m left: f_s = 1/(1+e^{0.6}) = 0.354.
+      object("ped", ObjectClass::kPedestrian, Box(0.0, 2.5, 0.0, 1.0, 1.0)),
+      // Static object 0.8 m left, milder function: f_s = 1/(1+e^{-0.9}) = 0.711 (less constraining).
+      object("cone", ObjectClass::kStatic, Box(0.0, 2.3, 0.0, 1.0, 1.0)),
+      // Far right (10 m): value ≈ 1, dropped.
+      object("far", ObjectClass::kPedestrian, Box(0.0, -11.5, 0.0, 1.0, 1.0)),
+  };
+  const std::vector<StageSelection> sel = SelectObjects(refs, kEgo, objects, safety, 1.0);
+  REQUIRE(sel.size() == 3);
+  CHECK(sel[0].left_object == 0);
+  REQUIRE(sel[0].left);
+  CHECK(sel[0].left->d_ref == Approx(1.0));
+  CHECK(sel[0].left->s_lon == Approx(0.0).margin(1e-12));
+  CHECK(sel[0].left->safety.b == 1.2);
+  CHECK(sel[0].right_object == -1);
+  CHECK_FALSE(sel[0].right);
+
+  MpcProblem p;
+  p.horizon.N = 2;
+  p.stages.resize(3);
+  ApplySelection(sel, &p);
+  CHECK(p.stages[2].left);
+  CHECK_FALSE(p.stages[2].right);
+}
+
+TEST_CASE("Selection changes with the predicted motion from stage to stage") {
+  SafetySettings safety;
+  const std::vector<ReferencePose> refs = {kOrigin, {4.0, 0.0, 0.0, 0.0}};
+  // A cyclist ahead-left that the reference reaches at stage 1; a pedestrian beside at stage 0 only.
+  const PredictedObject cyclist{"bike", ObjectClass::kCyclist, {Box(30.0, 2.0, 0.0, 1.8, 0.6), Box(5.0, 2.0, 0.0, 1.8, 0.6)}};
+  const PredictedObject ped{"ped", ObjectClass::kPedestrian, {Box(1.0, 2.2, 0.0, 0.5, 0.5), Box(-30.0, 2.2, 0.0, 0.5, 0.5)}};
+  const auto sel = SelectObjects(refs, kEgo, {cyclist, ped}, safety, 1.0);
+  CHECK(sel[0].left_object == 1);
+  CHECK(sel[1].left_object == 0);
+}
+
+TEST_CASE("Object class names round-trip and unknown classes are refused") {
+  for (ObjectClass c : kObjectClasses) CHECK(ObjectClassFromString(ToString(c)) == c);
+  CHECK_THROWS_WITH(ObjectClassFromString("dragon"), Catch::Contains("dragon"));
+}

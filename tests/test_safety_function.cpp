@@ -19,7 +19,7 @@ TEST_CASE("Lateral safety is the sigmoid of the formulation") {
   }
 }
 
-TEST_CASE("Longitudinal safety is zero at overlap, symmetric, rises to s_target") {
+TEST_CASE("Longitudinal safety is zero at overlap - symmetric - rises to s_target") {
   const LongitudinalSafety f{0.5, 8.0};
   CHECK(f.Value(0.0, 1.0) == Approx(0.0).margin(1e-15));
   CHECK(f.Value(5.0, 1.0) == Approx(f.Value(-5.0, 1.0)));

@@ -13,7 +13,7 @@ TEST_CASE("Lateral error is positive to the left of the reference") {
   CHECK(ComputeTrackingError(x, {0, 0, M_PI / 2, 0}).lateral == Approx(-1.0));
 }
 
-TEST_CASE("Heading error is wrapped to (-pi, pi]") {
+TEST_CASE("Heading error is wrapped to (-pi to pi)") {
   CHECK(WrapAngle(M_PI) == Approx(M_PI));
   CHECK(WrapAngle(-M_PI) == Approx(M_PI));
   CHECK(WrapAngle(3 * M_PI / 2) == Approx(-M_PI / 2));
