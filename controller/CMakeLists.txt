@@ -6,6 +6,7 @@ add_library(clearance_controller
   mpc_problem.cpp
   object_geometry.cpp
   object_selector.cpp
+  tube_builder.cpp
   problem_json.cpp
   receding_horizon_controller.cpp
   solvers/solver.cpp
@@ -15,6 +16,8 @@ add_library(clearance_controller
   solvers/nlopt_solver.cpp
   solvers/solver_factory.cpp
   solvers/ipopt_solver.cpp
+  solvers/riccati_qp.cpp
+  solvers/sqp_solver.cpp
 )
 target_include_directories(clearance_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(clearance_controller

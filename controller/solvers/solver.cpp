@@ -44,7 +44,8 @@ SolverResult Solver::Solve(const MpcProblem& problem, const DecisionVariables* w
   problem.Validate();
   const int N = problem.N();
   Eigen::VectorXd u0;
-  if (warm_start != nullptr && warm_start->u.size() == N && warm_start->u.allFinite()) {
+  warm_started_ = warm_start != nullptr && warm_start->u.size() == N && warm_start->u.allFinite();
+  if (warm_started_) {
     u0 = warm_start->u;
   } else {
     u0 = FeedbackInitialGuess(problem);

@@ -66,6 +66,11 @@ class Solver {
   };
   /// Backend hook: `initial` has complete, consistent u, s and slack.
   virtual BackendResult DoSolve(const MpcProblem& problem, const DecisionVariables& initial) = 0;
+  /// True during DoSolve() when `initial` came from the caller's warm start (not a cold guess).
+  bool warm_started() const { return warm_started_; }
+
+ private:
+  bool warm_started_ = false;
 };
 
 /// Warm start for the next control step: everything shifted one stage, the last repeated.

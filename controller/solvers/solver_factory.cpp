@@ -4,14 +4,17 @@
 #include "ipopt_solver.h"
 #include "nlopt_solver.h"
 #include "solver.h"
+#include "sqp_solver.h"
 
 namespace clearance {
 
-std::vector<std::string> SolverNames() { return {"nlopt", "ipopt"}; }
+std::vector<std::string> SolverNames() { return {"nlopt", "ipopt", "sqp", "sqp-rti"}; }
 
 std::unique_ptr<Solver> MakeSolver(const std::string& name, const SolverOptions& options) {
   if (name == "nlopt") return std::make_unique<NloptSolver>(options);
   if (name == "ipopt") return std::make_unique<IpoptSolver>(options);
+  if (name == "sqp") return std::make_unique<SqpSolver>(options, SqpMode::kConverged);
+  if (name == "sqp-rti") return std::make_unique<SqpSolver>(options, SqpMode::kRealTimeIteration);
   throw InputError(fmt::format("unknown solver '{}' (known: {})", name, fmt::join(SolverNames(), ", ")));
 }
 

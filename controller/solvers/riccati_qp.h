@@ -1,0 +1,109 @@
+#pragma once
+// Stage-structured convex QP solved by a primal-dual interior-point method (Mehrotra
+// predictor-corrector) whose Newton systems are solved by a Riccati recursion, in O(N) time
+// and without heap allocation after Resize() (the HPIPM / FORCES pattern).
+//
+// Stage k = 0..N has variables w_k = (x_k, v_k), x_k ∈ R⁵ (the state deviation), v_k ∈ R³
+// (for the MPC: Δu_k, Δs_k, Δε_k). The problem is
+//
+//   min  Σ_k ½ w_kᵀ H_k w_k + g_kᵀ w_k
+//   s.t. x_0 = 0,   x_{k+1} = A_k x_k + B_k v_k   (k < N),   C_k w_k ≤ b_k   (≤ kMaxRows rows)
+//
+// with H_k symmetric positive semi-definite and the v-block of H_k + C_kᵀ D C_k positive definite
+// for every positive diagonal D (e.g. by a bound on each v component, or H_vv ≻ 0); a component
+// of v that is not needed gets H = 1, g = 0 and no rows, so it solves to zero.
+//
+// Interior point: C w + t = b, t ≥ 0, λ ≥ 0, t∘λ = σμ. Eliminating t and λ from the Newton system
+// leaves an equality-constrained LQ problem with Hessian H_k + C_kᵀ diag(λ/t) C_k, solved by
+//   P_N = H̃_xx − H̃_xvH̃_vv⁻¹H̃_vx,   H_vv = H̃_vv + BᵀP′B,  H_vx = H̃_vx + BᵀP′A,
+//   K_k = −H_vv⁻¹H_vx,   P_k = H̃_xx + AᵀP′A + H_vxᵀK_k,
+// backward, then the forward rollout v_k = K_k x_k + k_k, x_{k+1} = A x_k + B v_k. The dynamics
+// multipliers are π_k = P_{k+1} x_{k+1} + p_{k+1}.
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Cholesky>
+
+namespace clearance {
+
+constexpr int kQpStateSize = 5;
+constexpr int kQpInputSize = 3;
+constexpr int kQpStageSize = kQpStateSize + kQpInputSize;
+constexpr int kQpMaxRows = 10;
+
+/// One stage of the QP. Row r of C (r < rows) is the constraint C.row(r)·w ≤ b(r).
+struct QpStage {
+  using StageMatrix = Eigen::Matrix<double, kQpStageSize, kQpStageSize>;
+  using StageVector = Eigen::Matrix<double, kQpStageSize, 1>;
+  Eigen::Matrix<double, kQpStateSize, kQpStateSize> A = Eigen::Matrix<double, kQpStateSize, kQpStateSize>::Zero();
+  Eigen::Matrix<double, kQpStateSize, kQpInputSize> B = Eigen::Matrix<double, kQpStateSize, kQpInputSize>::Zero();
+  StageMatrix H = StageMatrix::Zero();
+  StageVector g = StageVector::Zero();
+  int rows = 0;
+  Eigen::Matrix<double, kQpMaxRows, kQpStageSize> C = Eigen::Matrix<double, kQpMaxRows, kQpStageSize>::Zero();
+  Eigen::Matrix<double, kQpMaxRows, 1> b = Eigen::Matrix<double, kQpMaxRows, 1>::Zero();
+
+  /// Appends the row c·w ≤ bound (no-op beyond kQpMaxRows: callers size their rows).
+  void AddRow(const Eigen::Matrix<double, 1, kQpStageSize>& c, double bound);
+};
+
+struct RiccatiQpOptions {
+  int max_iterations = 60;
+  /// Stop when the complementarity μ, the primal residual and the scaled dual residual are
+  /// all below this.
+  double tolerance = 1e-10;
+  void Validate() const;
+};
+
+enum class QpStatus { kSolved, kMaxIterations, kFailed };
+
+class RiccatiQp {
+ public:
+  explicit RiccatiQp(const RiccatiQpOptions& options = {});
+
+  /// Allocates for N + 1 stages. The only allocating call; Solve() reuses the buffers.
+  void Resize(int N);
+  int N() const { return N_; }
+
+  QpStage& stage(int k) { return stages_[k]; }
+  const QpStage& stage(int k) const { return stages_[k]; }
+
+  /// Solves the QP in the stages; the solution is in w(), lambda(), pi().
+  QpStatus Solve();
+
+  const QpStage::StageVector& w(int k) const { return work_[k].w; }
+  /// Multiplier of row r of stage k (≥ 0).
+  double lambda(int k, int r) const { return work_[k].lambda(r); }
+  /// Multiplier of x_{k+1} = A_k x_k + B_k v_k, k < N.
+  const Eigen::Matrix<double, kQpStateSize, 1>& pi(int k) const { return work_[k].pi; }
+  int iterations() const { return iterations_; }
+  /// Objective Σ ½ wᵀHw + gᵀw at the current solution.
+  double Objective() const;
+
+ private:
+  using RowVector = Eigen::Matrix<double, kQpMaxRows, 1>;
+  struct Work {
+    QpStage::StageVector w, dw, rd, gt;  // iterate, step, dual residual, LQ gradient
+    RowVector t, lambda, dt, dlambda, rp, dt_aff, dlambda_aff;
+    Eigen::Matrix<double, kQpStateSize, 1> pi, pi_new, p;
+    Eigen::Matrix<double, kQpStateSize, kQpStateSize> P;
+    Eigen::Matrix<double, kQpInputSize, kQpStateSize> K;
+    Eigen::Matrix<double, kQpInputSize, 1> kff;
+    Eigen::LLT<Eigen::Matrix<double, kQpInputSize, kQpInputSize>> Hvv;
+  };
+
+  void Residuals(double* rd_norm, double* rp_norm, double* mu, int* m) ;
+  bool Factor();
+  void SolveLq();
+  // Largest step in (0, 1] keeping t and λ non-negative (fraction `tau` of the boundary).
+  double StepLength(bool affine, double tau) const;
+
+  RiccatiQpOptions options_;
+  int N_ = -1;
+  std::vector<QpStage> stages_;
+  std::vector<Work> work_;
+  int iterations_ = 0;
+};
+
+}  // namespace clearance

@@ -1,0 +1,240 @@
+#include "sqp_solver.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace clearance {
+namespace {
+
+constexpr int kU = kQpStateSize;  // stage-vector index of Δu
+constexpr int kS = kU + 1;        // Δs
+constexpr int kE = kU + 2;        // Δε
+using StageRow = Eigen::Matrix<double, 1, kQpStageSize>;
+
+bool HasSafetyVariable(const MpcProblem& p, int k) {
+  return p.biasing.enabled && p.biasing.alpha > 0.0 && (p.stages[k].left || p.stages[k].right);
+}
+
+}  // namespace
+
+SqpSolver::SqpSolver(const SolverOptions& options, SqpMode mode) : options_(options), mode_(mode) {
+  options_.Validate();
+}
+
+void SqpSolver::Setup(int N) {
+  if (static_cast<int>(stages_.size()) == N + 1) return;
+  stages_.assign(N + 1, StageData{});
+  u_.assign(N, 0.0);
+  u_trial_.assign(N, 0.0);
+  du_.assign(N, 0.0);
+  qp_.Resize(N);
+}
+
+double SqpSolver::Evaluate(const MpcProblem& p, const double* u, bool jacobians, double rho,
+                           double* kappa_violation) {
+  const int N = p.N();
+  const Weights& w = p.weights;
+  const VehicleLimits& lim = p.vehicle;
+  const double st = p.biasing.s_target;
+  double J = 0.0, viol = 0.0;
+  stages_[0].x = p.x0;
+  for (int k = 0; k <= N; ++k) {
+    StageData& d = stages_[k];
+    const Stage& stage = p.stages[k];
+    if (k < N) {
+      stages_[k + 1].x = jacobians ? Rk4Step(d.x, u[k], stage.v, lim.tau, p.horizon.Ts, &d.A, &d.B)
+                                   : Rk4Step(d.x, u[k], stage.v, lim.tau, p.horizon.Ts);
+    }
+    const TrackingError e = ComputeTrackingError(d.x, stage.ref);
+    d.e = e.lateral;
+    d.slack = std::max({0.0, e.lateral - stage.e_lat_max, stage.e_lat_min - e.lateral});
+    d.s = p.biasing.enabled ? SafetyUpperBound(p, k, e.lateral) : st;
+    const bool terminal = k == N;
+    J += (terminal ? w.p_lat : w.q_lat) * e.lateral * e.lateral +
+         (terminal ? w.p_heading : w.q_heading) * e.heading * e.heading +
+         (terminal ? w.p_curvature : w.q_curvature) * e.curvature * e.curvature;
+    if (!terminal) J += w.r_input * u[k] * u[k];
+    J += w.slack_linear * d.slack + w.slack_quadratic * d.slack * d.slack;
+    if (p.biasing.enabled) J += p.biasing.alpha * (d.s - st) * (d.s - st);
+    if (k >= 1) viol += std::max({0.0, d.x(kKappa) - lim.kappa_max, lim.kappa_min - d.x(kKappa)});
+  }
+  *kappa_violation = viol;
+  return J + rho * viol;
+}
+
+void SqpSolver::BuildQp(const MpcProblem& p, const double* u) {
+  const int N = p.N();
+  const Weights& w = p.weights;
+  const VehicleLimits& lim = p.vehicle;
+  const double st = p.biasing.s_target;
+  for (int k = 0; k <= N; ++k) {
+    const StageData& d = stages_[k];
+    const Stage& stage = p.stages[k];
+    QpStage& q = qp_.stage(k);
+    const bool terminal = k == N;
+    const double wl = terminal ? w.p_lat : w.q_lat;
+    const double wh = terminal ? w.p_heading : w.q_heading;
+    const double wc = terminal ? w.p_curvature : w.q_curvature;
+    const TrackingError e = ComputeTrackingError(d.x, stage.ref);
+    StageRow ge = StageRow::Zero();
+    ge(kX) = -std::sin(stage.ref.theta);
+    ge(kY) = std::cos(stage.ref.theta);
+
+    q.H.setZero();
+    q.g.setZero();
+    q.rows = 0;
+    if (!terminal) {
+      q.A = d.A;
+      q.B.setZero();
+      q.B.col(0) = d.B;
+    }
+    // Tracking: Gauss–Newton, exact for residuals affine in x.
+    double lateral_curvature = 2.0 * wl;
+    q.g += 2.0 * wl * e.lateral * ge.transpose();
+    q.H(kTheta, kTheta) += 2.0 * wh;
+    q.g(kTheta) += 2.0 * wh * e.heading;
+    q.H(kKappa, kKappa) += 2.0 * wc;
+    q.g(kKappa) += 2.0 * wc * e.curvature;
+    // Input.
+    if (!terminal) {
+      q.H(kU, kU) = 2.0 * w.r_input;
+      q.g(kU) = 2.0 * w.r_input * u[k];
+      StageRow c = StageRow::Zero();
+      c(kU) = 1.0;
+      q.AddRow(c, lim.u_max - u[k]);
+      q.AddRow(-c, u[k] - lim.u_min);
+    } else {
+      q.H(kU, kU) = 1.0;  // no u_N: solves to Δu_N = 0
+    }
+    if (k >= 1) {
+      StageRow c = StageRow::Zero();
+      c(kKappa) = 1.0;
+      q.AddRow(c, lim.kappa_max - d.x(kKappa));
+      q.AddRow(-c, d.x(kKappa) - lim.kappa_min);
+    }
+    // Tube and slack.
+    q.H(kE, kE) = 2.0 * w.slack_quadratic;
+    q.g(kE) = w.slack_linear + 2.0 * w.slack_quadratic * d.slack;
+    {
+      StageRow c = ge;
+      c(kE) = -1.0;
+      q.AddRow(c, stage.e_lat_max + d.slack - d.e);
+      c = -ge;
+      c(kE) = -1.0;
+      q.AddRow(c, d.e - stage.e_lat_min + d.slack);
+      StageRow ce = StageRow::Zero();
+      ce(kE) = -1.0;
+      q.AddRow(ce, d.slack);
+    }
+    // Safety.
+    if (HasSafetyVariable(p, k)) {
+      q.H(kS, kS) = 2.0 * p.biasing.alpha;
+      q.g(kS) = 2.0 * p.biasing.alpha * (d.s - st);
+      const double mu = 2.0 * p.biasing.alpha * (st - d.s);  // multiplier of the binding row
+      double binding_gap = INFINITY, binding_f2 = 0.0;
+      auto add = [&](const SideObject& o, double sign) {
+        const double dist = o.d_ref + sign * d.e;
+        const double bound = o.safety.Value(dist, st) + o.s_lon;
+        StageRow c = -sign * o.safety.Derivative(dist, st) * ge;
+        c(kS) = 1.0;
+        q.AddRow(c, bound - d.s);
+        if (bound - d.s < binding_gap) {
+          binding_gap = bound - d.s;
+          binding_f2 = o.safety.SecondDerivative(dist, st);
+        }
+      };
+      if (stage.left) add(*stage.left, -1.0);
+      if (stage.right) add(*stage.right, +1.0);
+      if (k >= 1 && mu > 0.0) lateral_curvature += std::max(-mu * binding_f2, -wl);
+    } else {
+      q.H(kS, kS) = 1.0;  // s is not a variable here: Δs = 0
+    }
+    q.H.topLeftCorner<kQpStateSize, kQpStateSize>() += lateral_curvature * ge.head<kQpStateSize>().transpose() *
+                                                       ge.head<kQpStateSize>();
+  }
+}
+
+Solver::BackendResult SqpSolver::DoSolve(const MpcProblem& problem, const DecisionVariables& initial) {
+  const int N = problem.N();
+  Setup(N);
+  for (int k = 0; k < N; ++k) u_[k] = initial.u(k);
+  const int max_iterations =
+      (mode_ == SqpMode::kRealTimeIteration && warm_started()) ? 1 : options_.max_iterations;
+  constexpr double kArmijo = 1e-4;
+  constexpr double kMinStep = 1e-10;
+
+  BackendResult out;
+  out.status = SolverStatus::kMaxIterations;
+  qp_iterations_ = 0;
+  double rho = 0.0;
+  for (int it = 0; it < max_iterations; ++it) {
+    double viol = 0.0;
+    double phi = Evaluate(problem, u_.data(), true, rho, &viol);
+    BuildQp(problem, u_.data());
+    const QpStatus qs = qp_.Solve();
+    qp_iterations_ += qp_.iterations();
+    if (qs == QpStatus::kFailed) {
+      out.status = it == 0 ? SolverStatus::kFailed : SolverStatus::kMaxIterations;
+      out.message = "sqp: QP factorization failed";
+      break;
+    }
+    ++out.iterations;
+    // Penalty above the curvature multipliers, so the QP step is a descent direction of φ.
+    double lambda_kappa = 0.0;
+    for (int k = 1; k <= N; ++k) {
+      const int first = k < N ? 2 : 0;  // the κ rows follow the two input rows
+      lambda_kappa = std::max({lambda_kappa, qp_.lambda(k, first), qp_.lambda(k, first + 1)});
+    }
+    if (viol > 0.0 && rho < 1.1 * lambda_kappa + 1.0) {
+      rho = 1.1 * lambda_kappa + 1.0;
+      phi = Evaluate(problem, u_.data(), false, rho, &viol);
+    }
+    double D = -rho * viol;
+    for (int k = 0; k <= N; ++k) D += qp_.stage(k).g.dot(qp_.w(k));
+    double du_max = 0.0;
+    for (int k = 0; k < N; ++k) {
+      du_[k] = qp_.w(k)(kU);
+      du_max = std::max(du_max, std::abs(du_[k]));
+    }
+    if (-D <= options_.tolerance * (1.0 + std::abs(phi)) && viol <= 1e-12) {
+      out.status = SolverStatus::kConverged;
+      // The step is below tolerance; take it only if it does not increase φ.
+      for (int k = 0; k < N; ++k) u_trial_[k] = u_[k] + du_[k];
+      double v_trial = 0.0;
+      if (Evaluate(problem, u_trial_.data(), false, rho, &v_trial) <= phi) u_.swap(u_trial_);
+      break;
+    }
+    if (D >= 0.0 || du_max == 0.0) {
+      // No descent left at QP accuracy: u is optimal to what the QP resolves.
+      out.status = viol <= 1e-9 ? SolverStatus::kConverged : SolverStatus::kMaxIterations;
+      out.message = "sqp: no descent direction";
+      break;
+    }
+    double alpha = 1.0;
+    bool accepted = false;
+    while (alpha >= kMinStep) {
+      for (int k = 0; k < N; ++k) {
+        u_trial_[k] = std::clamp(u_[k] + alpha * du_[k], problem.vehicle.u_min, problem.vehicle.u_max);
+      }
+      double v_trial = 0.0;
+      const double phi_trial = Evaluate(problem, u_trial_.data(), false, rho, &v_trial);
+      if (phi_trial <= phi + kArmijo * alpha * D) {
+        accepted = true;
+        break;
+      }
+      alpha *= 0.5;
+    }
+    if (!accepted) {
+      out.status = viol <= 1e-9 ? SolverStatus::kConverged : SolverStatus::kMaxIterations;
+      out.message = "sqp: line search stalled";
+      break;
+    }
+    u_.swap(u_trial_);
+  }
+  out.u = Eigen::Map<const Eigen::VectorXd>(u_.data(), N);
+  return out;
+}
+
+}  // namespace clearance

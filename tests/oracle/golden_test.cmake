@@ -1,0 +1,33 @@
+# One golden test: solve PROBLEM with `clearance solve --solver SOLVER`, then check the solution
+# with the independent oracle (check_solution.py: cost reproduced from u/s/slack, violation,
+# optimality against EXPECTED).
+# cmake -DCLEARANCE=... -DSOLVER=... -DPROBLEM=... -DEXPECTED=... -DPYTHON=... -DCHECK=... -DWORK=... -P golden_test.cmake
+foreach(var CLEARANCE SOLVER PROBLEM EXPECTED PYTHON CHECK WORK)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "golden_test.cmake: -D${var}=... is required")
+  endif()
+endforeach()
+
+execute_process(COMMAND "${PYTHON}" -c "import numpy, scipy"
+  RESULT_VARIABLE py_rc OUTPUT_VARIABLE py_out ERROR_VARIABLE py_err)
+if(NOT py_rc EQUAL 0)
+  message(FATAL_ERROR "golden test needs numpy and scipy for ${PYTHON} (set CLEARANCE_ORACLE_PYTHON, "
+    "or on Debian: apt-get install python3-scipy):\n${py_err}")
+endif()
+
+get_filename_component(name "${PROBLEM}" NAME_WE)
+file(MAKE_DIRECTORY "${WORK}")
+set(solution "${WORK}/${name}.solution.json")
+execute_process(COMMAND "${CLEARANCE}" solve --problem "${PROBLEM}" --solver "${SOLVER}"
+  RESULT_VARIABLE rc OUTPUT_FILE "${solution}" ERROR_VARIABLE err)
+message(STATUS "clearance solve --solver ${SOLVER}: ${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "clearance solve --problem ${PROBLEM} --solver ${SOLVER} exited with ${rc}:\n${err}")
+endif()
+
+execute_process(COMMAND "${PYTHON}" "${CHECK}" "${PROBLEM}" "${solution}" "${EXPECTED}"
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message(STATUS "${out}${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "golden check failed for ${name} with solver ${SOLVER} (solution kept in ${solution})")
+endif()
