@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench_problems.h"
+#include "solvers/nlopt_solver.h"
 #include "solvers/solver.h"
 
 using namespace clearance;
@@ -55,7 +56,10 @@ int main(int argc, char** argv) {
     const std::vector<MpcProblem> problems = bench::MakeBenchProblems(count, biasing, seed);
     std::map<std::string, std::vector<SolverResult>> cold;
     for (const std::string& name : solvers) {
-      auto solver = MakeSolver(name);
+      // "nlopt-keep-s": the NLopt backend with an s variable at every stage with an object,
+      // the alternative formulation measured against the default elimination.
+      std::unique_ptr<Solver> solver =
+          name == "nlopt-keep-s" ? std::make_unique<NloptSolver>(SolverOptions{}, false) : MakeSolver(name);
       for (const MpcProblem& p : problems) cold[name].push_back(solver->Solve(p));
     }
     std::vector<double> best(problems.size(), INFINITY);
@@ -78,9 +82,9 @@ int main(int argc, char** argv) {
         }
         const Stats s = Summarize(ms);
         const char* start = "cold";
-        fmt::print("{:<14} {:<9} {:<5} {:>9.3f} {:>9.3f} {:>9.3f} {:>7.1f} {:>11.2e} {:>6}\n", results[0].solver,
+        fmt::print("{:<14} {:<9} {:<5} {:>9.3f} {:>9.3f} {:>9.3f} {:>7.1f} {:>11.2e} {:>6}\n", name,
                    biasing ? "biasing" : "nominal", start, s.mean, s.p99, s.max, iterations, gap, failures);
-        rows.push_back({{"solver", results[0].solver}, {"biasing", biasing}, {"start", start},
+        rows.push_back({{"solver", name}, {"biasing", biasing}, {"start", start},
                         {"problems", results.size()}, {"mean_ms", s.mean}, {"p99_ms", s.p99}, {"max_ms", s.max},
                         {"mean_iterations", iterations}, {"max_rel_cost_gap", gap}, {"failures", failures}});
       }

@@ -3,6 +3,8 @@ add_library(clearance_sim
   metrics.cpp
   run_outputs.cpp
   svg_figure.cpp
+  histogram_figure.cpp
+  report.cpp
 )
 target_include_directories(clearance_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(clearance_sim PUBLIC clearance_controller fmt::fmt nlohmann_json::nlohmann_json)

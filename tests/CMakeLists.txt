@@ -28,6 +28,8 @@ add_executable(sim_tests
   test_metrics.cpp
   test_run_outputs.cpp
   test_svg_figure.cpp
+  test_histogram_figure.cpp
+  test_report.cpp
 )
 target_link_libraries(sim_tests PRIVATE clearance_sim Catch2::Catch2 fmt::fmt)
 catch_discover_tests(sim_tests)

@@ -15,7 +15,8 @@ std::vector<int> Range(int first, int last) {
 
 DenseNlp::DenseNlp(const MpcProblem& problem) : DenseNlp(problem, Range(0, problem.N()), Range(1, problem.N())) {}
 
-DenseNlp::DenseNlp(const MpcProblem& problem, std::vector<int> tube_stages, std::vector<int> curvature_stages)
+DenseNlp::DenseNlp(const MpcProblem& problem, std::vector<int> tube_stages, std::vector<int> curvature_stages,
+                   bool eliminate_single_sided_safety)
     : condensed_(problem),
       problem_(problem),
       N_(problem.N()),
@@ -26,6 +27,10 @@ DenseNlp::DenseNlp(const MpcProblem& problem, std::vector<int> tube_stages, std:
     for (int k = 0; k <= N_; ++k) {
       const Stage& st = problem.stages[k];
       if (!st.left && !st.right) continue;
+      if (eliminate_single_sided_safety && !(st.left && st.right)) {
+        hinge_stage_.push_back(k);
+        continue;
+      }
       s_stage_.push_back(k);
       m_ += (st.left ? 1 : 0) + (st.right ? 1 : 0);
     }
@@ -65,6 +70,22 @@ double DenseNlp::Objective(const double* z, double* gradient) {
     const double ds = z[s(j)] - problem_.biasing.s_target;
     J += problem_.biasing.alpha * ds * ds;
     if (gradient != nullptr) gradient[s(j)] = 2.0 * problem_.biasing.alpha * ds;
+  }
+  const double st = problem_.biasing.s_target;
+  for (const int k : hinge_stage_) {
+    const Stage& stage = problem_.stages[k];
+    const double e = condensed_.error(k).lateral;
+    // g(e) = f_s(d − e) + s_lon on the left, f_s(d + e) + s_lon on the right.
+    const SideObject& o = stage.left ? *stage.left : *stage.right;
+    const double sign = stage.left ? -1.0 : 1.0;
+    const double d = o.d_ref + sign * e;
+    const double h = st - o.safety.Value(d, st) - o.s_lon;
+    if (h <= 0.0) continue;
+    J += problem_.biasing.alpha * h * h;
+    if (gradient != nullptr) {
+      Eigen::Map<Eigen::RowVectorXd>(gradient, N_) +=
+          -2.0 * problem_.biasing.alpha * h * sign * o.safety.Derivative(d, st) * condensed_.lateral_gradient(k);
+    }
   }
   return J;
 }

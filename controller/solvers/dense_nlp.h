@@ -14,6 +14,10 @@
 // the others when the solution violates them (constraint generation): a relaxation whose
 // solution is feasible for the full problem is a solution of the full problem. By default
 // every stage is in both sets.
+//
+// With `eliminate_single_sided_safety`, a stage with an object on one side only has no s
+// variable: min_s α(s − s_target)² s.t. s ≤ g(e) is α·max(0, s_target − g(e))², a C¹ term of u
+// added to f. Stages with objects on both sides keep s and its two rows (min of two is not C¹).
 
 #include <vector>
 
@@ -26,7 +30,8 @@ class DenseNlp {
  public:
   explicit DenseNlp(const MpcProblem& problem);
   /// `tube_stages` ⊆ {0..N}, `curvature_stages` ⊆ {1..N}, both ascending.
-  DenseNlp(const MpcProblem& problem, std::vector<int> tube_stages, std::vector<int> curvature_stages);
+  DenseNlp(const MpcProblem& problem, std::vector<int> tube_stages, std::vector<int> curvature_stages,
+           bool eliminate_single_sided_safety = false);
 
   int n() const { return n_; }
   int m() const { return m_; }
@@ -51,6 +56,7 @@ class DenseNlp {
   std::vector<int> tube_;       // stage of each slack variable / pair of tube rows
   std::vector<int> curvature_;  // stage of each pair of curvature rows
   std::vector<int> s_stage_;    // stage of each s variable
+  std::vector<int> hinge_stage_;  // stages whose safety term is eliminated into f
   int n_, m_;
 };
 

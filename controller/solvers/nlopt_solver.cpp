@@ -60,7 +60,10 @@ std::vector<int> Indices(const std::vector<bool>& mask) {
 
 }  // namespace
 
-NloptSolver::NloptSolver(const SolverOptions& options) : options_(options) { options_.Validate(); }
+NloptSolver::NloptSolver(const SolverOptions& options, bool eliminate_single_sided_safety)
+    : options_(options), eliminate_single_sided_safety_(eliminate_single_sided_safety) {
+  options_.Validate();
+}
 
 Solver::BackendResult NloptSolver::DoSolve(const MpcProblem& problem, const DecisionVariables& initial) {
   // Constraint generation: solve with the tube and curvature rows that are near active at the
@@ -82,7 +85,7 @@ Solver::BackendResult NloptSolver::DoSolve(const MpcProblem& problem, const Deci
       std::fill(tube.begin(), tube.end(), true);
       std::fill(curvature.begin() + 1, curvature.end(), true);
     }
-    Context ctx{DenseNlp(problem, Indices(tube), Indices(curvature))};
+    Context ctx{DenseNlp(problem, Indices(tube), Indices(curvature), eliminate_single_sided_safety_)};
     const int n = ctx.nlp.n(), m = ctx.nlp.m();
     std::vector<double> z = ctx.nlp.Pack(start), lb, ub;
     ctx.nlp.Bounds(&lb, &ub);

@@ -13,7 +13,8 @@ namespace clearance {
 
 class NloptSolver final : public Solver {
  public:
-  explicit NloptSolver(const SolverOptions& options = {});
+  /// `eliminate_single_sided_safety`: see DenseNlp; on by default (measured faster, same optimum).
+  explicit NloptSolver(const SolverOptions& options = {}, bool eliminate_single_sided_safety = true);
   std::string Name() const override { return "nlopt-slsqp"; }
 
  protected:
@@ -21,6 +22,7 @@ class NloptSolver final : public Solver {
 
  private:
   SolverOptions options_;
+  bool eliminate_single_sided_safety_;
 };
 
 }  // namespace clearance
