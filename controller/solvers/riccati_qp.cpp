@@ -8,6 +8,39 @@
 #include "../input_error.h"
 
 namespace clearance {
+namespace {
+
+using Mv = Eigen::Matrix<double, kQpInputSize, kQpInputSize>;
+
+// Inverse of a symmetric positive-definite matrix by Cholesky, H = LLᵀ, H⁻¹ = L⁻ᵀL⁻¹; written
+// out for the fixed size (Eigen's general triangular solves are slow at this size).
+bool InvertSpd(const Mv& H, Mv* inverse) {
+  Mv L = Mv::Zero();
+  for (int j = 0; j < kQpInputSize; ++j) {
+    double d = H(j, j);
+    for (int p = 0; p < j; ++p) d -= L(j, p) * L(j, p);
+    if (!(d > 0.0)) return false;
+    L(j, j) = std::sqrt(d);
+    for (int i = j + 1; i < kQpInputSize; ++i) {
+      double v = H(i, j);
+      for (int p = 0; p < j; ++p) v -= L(i, p) * L(j, p);
+      L(i, j) = v / L(j, j);
+    }
+  }
+  Mv Li = Mv::Zero();  // L⁻¹, lower triangular
+  for (int j = 0; j < kQpInputSize; ++j) {
+    Li(j, j) = 1.0 / L(j, j);
+    for (int i = j + 1; i < kQpInputSize; ++i) {
+      double v = 0.0;
+      for (int p = j; p < i; ++p) v -= L(i, p) * Li(p, j);
+      Li(i, j) = v / L(i, i);
+    }
+  }
+  *inverse = Li.transpose().lazyProduct(Li);
+  return true;
+}
+
+}  // namespace
 
 void QpStage::AddRow(const Eigen::Matrix<double, 1, kQpStageSize>& c, double bound) {
   if (rows >= kQpMaxRows) return;
@@ -43,17 +76,19 @@ double RiccatiQp::Objective() const {
   return f;
 }
 
-void RiccatiQp::Residuals(double* rd_norm, double* rp_norm, double* mu, int* m) {
+// Unused rows (r ≥ rows) carry C = 0, b = 1, t = 1, λ = 0 and mask 0, so every fixed-size
+// expression below leaves them untouched.
+void RiccatiQp::Residuals(double* rd_norm, double* rp_norm, double* mu) {
   *rd_norm = 0.0;
   *rp_norm = 0.0;
   double tl = 0.0;
-  int rows = 0;
   for (int k = 0; k <= N_; ++k) {
     const QpStage& s = stages_[k];
     Work& z = work_[k];
-    const int r = s.rows;
-    z.rd.noalias() = s.H * z.w + s.g;
-    if (r > 0) z.rd.noalias() += s.C.topRows(r).transpose() * z.lambda.head(r);
+    z.hwg.noalias() = s.H.lazyProduct(z.w);
+    z.hwg += s.g;
+    z.rd = z.hwg;
+    z.rd.noalias() += s.C.transpose().lazyProduct(z.lambda);
     if (k < N_) {
       z.rd.head<kQpStateSize>().noalias() += s.A.transpose() * z.pi;
       z.rd.tail<kQpInputSize>().noalias() += s.B.transpose() * z.pi;
@@ -64,28 +99,29 @@ void RiccatiQp::Residuals(double* rd_norm, double* rp_norm, double* mu, int* m) 
       z.rd.head<kQpStateSize>().setZero();  // x_0 is fixed
     }
     *rd_norm = std::max(*rd_norm, z.rd.cwiseAbs().maxCoeff());
-    if (r > 0) {
-      z.rp.head(r).noalias() = s.C.topRows(r) * z.w + z.t.head(r) - s.b.head(r);
-      *rp_norm = std::max(*rp_norm, z.rp.head(r).cwiseAbs().maxCoeff());
-      tl += z.t.head(r).dot(z.lambda.head(r));
-    }
-    rows += r;
+    z.rp.noalias() = s.C.lazyProduct(z.w);
+    z.rp += z.t - s.b;
+    *rp_norm = std::max(*rp_norm, z.rp.cwiseAbs().maxCoeff());
+    tl += z.t.dot(z.lambda);
   }
-  *m = rows;
-  *mu = rows > 0 ? tl / rows : 0.0;
+  *mu = tl;
 }
 
 bool RiccatiQp::Factor() {
   using Mx = Eigen::Matrix<double, kQpStateSize, kQpStateSize>;
   using Mvx = Eigen::Matrix<double, kQpInputSize, kQpStateSize>;
-  using Mv = Eigen::Matrix<double, kQpInputSize, kQpInputSize>;
   QpStage::StageMatrix Ht;
   for (int k = N_; k >= 0; --k) {
     const QpStage& s = stages_[k];
     Work& z = work_[k];
     Ht = s.H;
     for (int r = 0; r < s.rows; ++r) {
-      Ht.noalias() += (z.lambda(r) / z.t(r)) * s.C.row(r).transpose() * s.C.row(r);
+      const double d = z.lambda(r) / z.t(r);
+      for (int a = 0; a < z.nnz[r]; ++a) {
+        const int i = z.nz[r][a];
+        const double dci = d * s.C(r, i);
+        for (int b = 0; b < z.nnz[r]; ++b) Ht(i, z.nz[r][b]) += dci * s.C(r, z.nz[r][b]);
+      }
     }
     Mv Hvv = Ht.bottomRightCorner<kQpInputSize, kQpInputSize>();
     Mvx Hvx = Ht.bottomLeftCorner<kQpInputSize, kQpStateSize>();
@@ -98,13 +134,11 @@ bool RiccatiQp::Factor() {
       Hvx.noalias() += s.B.transpose() * PA;
       Hxx.noalias() += s.A.transpose() * PA;
     }
-    z.Hvv.compute(Hvv);
-    if (z.Hvv.info() != Eigen::Success) {
+    if (!InvertSpd(Hvv, &z.Hvv_inv)) {
       Hvv.diagonal().array() += 1e-9 * (1.0 + Hvv.diagonal().cwiseAbs().maxCoeff());
-      z.Hvv.compute(Hvv);
-      if (z.Hvv.info() != Eigen::Success) return false;
+      if (!InvertSpd(Hvv, &z.Hvv_inv)) return false;
     }
-    z.K.noalias() = -z.Hvv.solve(Hvx);
+    z.K.noalias() = -z.Hvv_inv.lazyProduct(Hvx);
     z.P = Hxx;
     z.P.noalias() += Hvx.transpose() * z.K;
     z.P = 0.5 * (z.P + z.P.transpose()).eval();
@@ -124,7 +158,7 @@ void RiccatiQp::SolveLq() {
       hv.noalias() += s.B.transpose() * work_[k + 1].p;
       hx.noalias() += s.A.transpose() * work_[k + 1].p;
     }
-    z.kff = -z.Hvv.solve(hv);
+    z.kff.noalias() = -z.Hvv_inv * hv;
     z.p = hx;
     z.p.noalias() += z.K.transpose() * hv;
   }
@@ -133,12 +167,43 @@ void RiccatiQp::SolveLq() {
     const QpStage& s = stages_[k];
     Work& z = work_[k];
     z.dw.head<kQpStateSize>() = x;
-    z.dw.tail<kQpInputSize>().noalias() = z.K * x + z.kff;
+    z.dw.tail<kQpInputSize>().noalias() = z.K * x;
+    z.dw.tail<kQpInputSize>() += z.kff;
     if (k < N_) {
-      const Eigen::Matrix<double, kQpStateSize, 1> next = s.A * x + s.B * z.dw.tail<kQpInputSize>();
-      z.pi_new.noalias() = work_[k + 1].P * next + work_[k + 1].p;
+      Eigen::Matrix<double, kQpStateSize, 1> next = s.A * x;
+      next.noalias() += s.B * z.dw.tail<kQpInputSize>();
+      z.pi_new.noalias() = work_[k + 1].P * next;
+      z.pi_new += work_[k + 1].p;
       x = next;
     }
+  }
+}
+
+void RiccatiQp::Direction(double smu, bool affine) {
+  // LQ gradient Hw + g + Cᵀ[(σμ − Δt_aff∘Δλ_aff)/t + (λ/t)∘r_p]; then Δt = −r_p − CΔw and
+  // Δλ = (λ/t)∘(r_p + CΔw) − λ + (σμ − Δt_aff∘Δλ_aff)/t on the used rows.
+  for (int k = 0; k <= N_; ++k) {
+    const QpStage& s = stages_[k];
+    Work& z = work_[k];
+    RowVector target = z.mask * smu;
+    if (!affine) target.array() -= z.dt_aff.array() * z.dlambda_aff.array();
+    const RowVector corr = (target.array() / z.t.array() + z.lambda.array() / z.t.array() * z.rp.array()).matrix();
+    z.gt = z.hwg;
+    z.gt.noalias() += s.C.transpose().lazyProduct(corr);
+  }
+  SolveLq();
+  for (int k = 0; k <= N_; ++k) {
+    const QpStage& s = stages_[k];
+    Work& z = work_[k];
+    RowVector target = z.mask * smu;
+    if (!affine) target.array() -= z.dt_aff.array() * z.dlambda_aff.array();
+    RowVector cdw;
+    cdw.noalias() = s.C.lazyProduct(z.dw);
+    RowVector& dt = affine ? z.dt_aff : z.dt;
+    RowVector& dl = affine ? z.dlambda_aff : z.dlambda;
+    dt = -z.rp - cdw;
+    dl = (z.lambda.array() / z.t.array() * (z.rp + cdw).array() - z.lambda.array() + target.array() / z.t.array())
+             .matrix();
   }
 }
 
@@ -158,106 +223,62 @@ double RiccatiQp::StepLength(bool affine, double tau) const {
 
 QpStatus RiccatiQp::Solve() {
   double g_scale = 1.0;
+  int m = 0;
   for (int k = 0; k <= N_; ++k) {
     Work& z = work_[k];
-    const QpStage& s = stages_[k];
+    QpStage& s = stages_[k];
     g_scale = std::max(g_scale, s.g.cwiseAbs().maxCoeff());
     z.w.setZero();
     z.pi.setZero();
-    for (int r = 0; r < s.rows; ++r) {
-      z.t(r) = std::max(s.b(r), 1.0);
-      z.lambda(r) = 1.0;
+    z.dt_aff.setZero();
+    z.dlambda_aff.setZero();
+    for (int r = 0; r < kQpMaxRows; ++r) {
+      const bool used = r < s.rows;
+      if (!used) {
+        s.C.row(r).setZero();
+        s.b(r) = 1.0;
+      }
+      z.mask(r) = used ? 1.0 : 0.0;
+      z.nnz[r] = 0;
+      for (int j = 0; j < kQpStageSize; ++j) {
+        if (used && s.C(r, j) != 0.0) z.nz[r][z.nnz[r]++] = j;
+      }
+      z.t(r) = used ? std::max(s.b(r), 1.0) : 1.0;
+      z.lambda(r) = used ? 1.0 : 0.0;
     }
+    m += s.rows;
   }
   const double tol = options_.tolerance;
   iterations_ = 0;
   for (int it = 0;; ++it) {
-    double rd = 0.0, rp = 0.0, mu = 0.0;
-    int m = 0;
-    Residuals(&rd, &rp, &mu, &m);
+    double rd = 0.0, rp = 0.0, tl = 0.0;
+    Residuals(&rd, &rp, &tl);
+    const double mu = m > 0 ? tl / m : 0.0;
     if (rd <= tol * g_scale && rp <= tol && mu <= tol) return QpStatus::kSolved;
     if (it >= options_.max_iterations) return QpStatus::kMaxIterations;
     ++iterations_;
     if (!Factor()) return QpStatus::kFailed;
 
-    // Predictor (affine scaling, σ = 0).
-    for (int k = 0; k <= N_; ++k) {
-      const QpStage& s = stages_[k];
-      Work& z = work_[k];
-      const int r = s.rows;
-      z.gt.noalias() = s.H * z.w + s.g;
-      if (r > 0) {
-        RowVector scaled;
-        scaled.head(r) = (z.lambda.head(r).array() / z.t.head(r).array() * z.rp.head(r).array()).matrix();
-        z.gt.noalias() += s.C.topRows(r).transpose() * scaled.head(r);
-      }
-    }
-    SolveLq();
-    for (int k = 0; k <= N_; ++k) {
-      const QpStage& s = stages_[k];
-      Work& z = work_[k];
-      const int r = s.rows;
-      if (r == 0) continue;
-      RowVector cdw;
-      cdw.head(r).noalias() = s.C.topRows(r) * z.dw;
-      z.dt_aff.head(r) = -z.rp.head(r) - cdw.head(r);
-      z.dlambda_aff.head(r) =
-          (z.lambda.head(r).array() / z.t.head(r).array() * (z.rp.head(r) + cdw.head(r)).array()).matrix() -
-          z.lambda.head(r);
-    }
+    // Predictor (affine scaling, σ = 0), then Mehrotra's centring σ = (μ_aff/μ)³.
+    Direction(0.0, true);
     const double alpha_aff = StepLength(true, 1.0);
     double mu_aff = 0.0;
     for (int k = 0; k <= N_; ++k) {
       const Work& z = work_[k];
-      const int r = stages_[k].rows;
-      if (r == 0) continue;
-      mu_aff += ((z.t.head(r) + alpha_aff * z.dt_aff.head(r)).array() *
-                 (z.lambda.head(r) + alpha_aff * z.dlambda_aff.head(r)).array())
-                    .sum();
+      mu_aff += ((z.t + alpha_aff * z.dt_aff).array() * (z.lambda + alpha_aff * z.dlambda_aff).array()).sum();
     }
     mu_aff = m > 0 ? mu_aff / m : 0.0;
     const double sigma = mu > 0.0 ? std::pow(std::min(1.0, mu_aff / mu), 3) : 0.0;
-    const double smu = sigma * mu;
 
-    // Corrector: centring σμ and the second-order term Δt_aff ∘ Δλ_aff.
-    for (int k = 0; k <= N_; ++k) {
-      const QpStage& s = stages_[k];
-      Work& z = work_[k];
-      const int r = s.rows;
-      z.gt.noalias() = s.H * z.w + s.g;
-      if (r > 0) {
-        RowVector corr;
-        corr.head(r) = ((smu - z.dt_aff.head(r).array() * z.dlambda_aff.head(r).array()) / z.t.head(r).array() +
-                        z.lambda.head(r).array() / z.t.head(r).array() * z.rp.head(r).array())
-                           .matrix();
-        z.gt.noalias() += s.C.topRows(r).transpose() * corr.head(r);
-      }
-    }
-    SolveLq();
-    for (int k = 0; k <= N_; ++k) {
-      const QpStage& s = stages_[k];
-      Work& z = work_[k];
-      const int r = s.rows;
-      if (r == 0) continue;
-      RowVector cdw;
-      cdw.head(r).noalias() = s.C.topRows(r) * z.dw;
-      z.dt.head(r) = -z.rp.head(r) - cdw.head(r);
-      z.dlambda.head(r) =
-          (z.lambda.head(r).array() / z.t.head(r).array() * (z.rp.head(r) + cdw.head(r)).array() -
-           z.lambda.head(r).array() +
-           (smu - z.dt_aff.head(r).array() * z.dlambda_aff.head(r).array()) / z.t.head(r).array())
-              .matrix();
-    }
+    // Corrector with the centring term and the second-order term Δt_aff ∘ Δλ_aff.
+    Direction(sigma * mu, false);
     const double alpha = StepLength(false, std::max(0.95, 1.0 - mu));
     for (int k = 0; k <= N_; ++k) {
       Work& z = work_[k];
-      const int r = stages_[k].rows;
       z.w += alpha * z.dw;
       if (k < N_) z.pi += alpha * (z.pi_new - z.pi);
-      if (r > 0) {
-        z.t.head(r) += alpha * z.dt.head(r);
-        z.lambda.head(r) += alpha * z.dlambda.head(r);
-      }
+      z.t += alpha * z.dt;
+      z.lambda += alpha * z.dlambda;
     }
   }
 }

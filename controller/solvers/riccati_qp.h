@@ -23,7 +23,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Cholesky>
 
 namespace clearance {
 
@@ -84,16 +83,20 @@ class RiccatiQp {
  private:
   using RowVector = Eigen::Matrix<double, kQpMaxRows, 1>;
   struct Work {
-    QpStage::StageVector w, dw, rd, gt;  // iterate, step, dual residual, LQ gradient
-    RowVector t, lambda, dt, dlambda, rp, dt_aff, dlambda_aff;
+    QpStage::StageVector w, dw, rd, gt, hwg;  // iterate, step, dual residual, LQ gradient, Hw + g
+    RowVector t, lambda, dt, dlambda, rp, dt_aff, dlambda_aff, mask;  // mask: 1 on used rows
     Eigen::Matrix<double, kQpStateSize, 1> pi, pi_new, p;
     Eigen::Matrix<double, kQpStateSize, kQpStateSize> P;
     Eigen::Matrix<double, kQpInputSize, kQpStateSize> K;
     Eigen::Matrix<double, kQpInputSize, 1> kff;
-    Eigen::LLT<Eigen::Matrix<double, kQpInputSize, kQpInputSize>> Hvv;
+    int nnz[kQpMaxRows];                    // non-zeros of each row of C ...
+    int nz[kQpMaxRows][kQpStageSize];       // ... and their columns
+    Eigen::Matrix<double, kQpInputSize, kQpInputSize> Hvv_inv;  // (H̃_vv + BᵀP′B)⁻¹ by Cholesky
   };
 
-  void Residuals(double* rd_norm, double* rp_norm, double* mu, int* m) ;
+  void Residuals(double* rd_norm, double* rp_norm, double* mu);
+  // Newton direction for the complementarity target t∘λ = σμ − Δt_aff∘Δλ_aff (affine: none).
+  void Direction(double smu, bool affine);
   bool Factor();
   void SolveLq();
   // Largest step in (0, 1] keeping t and λ non-negative (fraction `tau` of the boundary).
