@@ -38,10 +38,14 @@ TEST_CASE("Condensed gradients of e - heading and curvature match finite differe
 }
 
 TEST_CASE("Dense NLP objective and constraint gradients match finite differences") {
+  const bool eliminate = GENERATE(false, true);  // s at single-sided stages eliminated or kept
   for (const char* name : {"s_curve_biasing.json", "left_pedestrian_biasing.json", "unreachable_tube.json"}) {
-    CAPTURE(name);
+    CAPTURE(name, eliminate);
     const MpcProblem p = LoadProblemFile(DataPath(name));
-    DenseNlp nlp(p);
+    std::vector<int> tube, curvature;
+    for (int k = 0; k <= p.N(); ++k) tube.push_back(k);
+    for (int k = 1; k <= p.N(); ++k) curvature.push_back(k);
+    DenseNlp nlp(p, tube, curvature, eliminate);
     const int n = nlp.n(), m = nlp.m();
     DecisionVariables z0 = CompleteDecisionVariables(p, SomeInput(p.N()));
     z0.slack.array() += 0.1;
@@ -75,8 +79,14 @@ TEST_CASE("Dense NLP objective and constraint gradients match finite differences
 }
 
 TEST_CASE("Dense NLP objective equals the formulation's cost") {
+  // At s and slack optimal for u, both formulations give J of FORMULATION.md.
+  const bool eliminate = GENERATE(false, true);
+  CAPTURE(eliminate);
   const MpcProblem p = LoadProblemFile(DataPath("s_curve_biasing.json"));
-  DenseNlp nlp(p);
+  std::vector<int> tube, curvature;
+  for (int k = 0; k <= p.N(); ++k) tube.push_back(k);
+  for (int k = 1; k <= p.N(); ++k) curvature.push_back(k);
+  DenseNlp nlp(p, tube, curvature, eliminate);
   const DecisionVariables z = CompleteDecisionVariables(p, SomeInput(p.N()));
   const std::vector<double> zv = nlp.Pack(z);
   CHECK(nlp.Objective(zv.data(), nullptr) == Approx(EvaluateCost(p, z)).epsilon(1e-12));
