@@ -3,10 +3,10 @@
 
 <net version="1.9" junctionCornerDetail="5" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="0.00,0.00,400.00,0.00" origBoundary="0.00,0.00,400.00,0.00" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="0.00,0.00,350.36,99.64" origBoundary="0.00,0.00,350.36,99.64" projParameter="!"/>
 
     <edge id=":E_w0" function="walkingarea">
-        <lane id=":E_w0_0" index="0" allow="pedestrian" speed="1.00" length="12.00" width="2.00" shape="400.00,5.00 400.00,7.00 400.00,-7.00 400.00,-5.00"/>
+        <lane id=":E_w0_0" index="0" allow="pedestrian" speed="1.00" length="12.00" width="2.00" shape="346.82,103.18 345.41,104.59 355.31,94.69 353.90,96.10"/>
     </edge>
     <edge id=":M_0" function="internal">
         <lane id=":M_0_0" index="0" allow="bicycle" speed="13.89" length="4.00" width="1.50" shape="202.00,4.25 198.00,4.25"/>
@@ -29,15 +29,15 @@
         <lane id=":W_w0_0" index="0" allow="pedestrian" speed="1.00" length="12.00" width="2.00" shape="0.00,-5.00 0.00,-7.00 0.00,7.00 0.00,5.00"/>
     </edge>
 
-    <edge id="EM" from="E" to="M" priority="2">
-        <lane id="EM_0" index="0" allow="pedestrian" speed="13.89" length="198.00" width="2.00" shape="400.00,6.00 202.00,6.00"/>
-        <lane id="EM_1" index="1" allow="bicycle" speed="13.89" length="198.00" width="1.50" shape="400.00,4.25 202.00,4.25"/>
-        <lane id="EM_2" index="2" disallow="pedestrian bicycle" speed="13.89" length="198.00" width="3.50" shape="400.00,1.75 202.00,1.75"/>
+    <edge id="EM" from="E" to="M" priority="2" shape="350.36,99.64 265.36,14.64 262.14,11.70 258.68,9.04 255.00,6.70 251.13,4.68 247.10,3.02 242.94,1.70 238.68,0.76 234.36,0.19 230.00,0.00 200.00,0.00">
+        <lane id="EM_0" index="0" allow="pedestrian" speed="13.89" length="184.32" width="2.00" shape="346.12,103.88 261.21,18.98 258.28,16.30 255.23,13.96 252.00,11.90 248.59,10.12 245.05,8.66 241.38,7.50 237.64,6.67 233.84,6.17 229.87,6.00 202.00,6.00"/>
+        <lane id="EM_1" index="1" allow="bicycle" speed="13.89" length="184.32" width="1.50" shape="347.35,102.65 262.42,17.71 259.41,14.96 256.24,12.52 252.87,10.38 249.33,8.54 245.65,7.02 241.84,5.81 237.94,4.95 233.99,4.43 229.91,4.25 202.00,4.25"/>
+        <lane id="EM_2" index="2" disallow="pedestrian bicycle" speed="13.89" length="184.32" width="3.50" shape="349.12,100.88 264.15,15.91 261.01,13.04 257.68,10.47 254.12,8.22 250.39,6.27 246.50,4.67 242.49,3.39 238.38,2.49 234.21,1.94 229.96,1.75 202.00,1.75"/>
     </edge>
-    <edge id="ME" from="M" to="E" priority="2">
-        <lane id="ME_0" index="0" allow="pedestrian" speed="13.89" length="198.00" width="2.00" shape="202.00,-6.00 400.00,-6.00"/>
-        <lane id="ME_1" index="1" allow="bicycle" speed="13.89" length="198.00" width="1.50" shape="202.00,-4.25 400.00,-4.25"/>
-        <lane id="ME_2" index="2" disallow="pedestrian bicycle" speed="13.89" length="198.00" width="3.50" shape="202.00,-1.75 400.00,-1.75"/>
+    <edge id="ME" from="M" to="E" priority="2" shape="200.00,0.00 230.00,0.00 234.36,0.19 238.68,0.76 242.94,1.70 247.10,3.02 251.13,4.68 255.00,6.70 258.68,9.04 262.14,11.70 265.36,14.64 350.36,99.64">
+        <lane id="ME_0" index="0" allow="pedestrian" speed="13.89" length="190.61" width="2.00" shape="202.00,-6.00 230.13,-6.00 234.88,-5.79 239.72,-5.15 244.50,-4.10 249.15,-2.62 253.67,-0.76 258.00,1.50 262.13,4.12 266.00,7.10 269.51,10.30 354.60,95.40"/>
+        <lane id="ME_1" index="1" allow="bicycle" speed="13.89" length="190.61" width="1.50" shape="202.00,-4.25 230.09,-4.25 234.73,-4.05 239.42,-3.43 244.04,-2.41 248.55,-0.98 252.93,0.82 257.13,3.02 261.12,5.56 264.87,8.44 268.30,11.57 353.37,96.63"/>
+        <lane id="ME_2" index="2" disallow="pedestrian bicycle" speed="13.89" length="190.61" width="3.50" shape="202.00,-1.75 230.04,-1.75 234.51,-1.56 238.98,-0.97 243.39,0.01 247.70,1.37 251.87,3.09 255.88,5.18 259.68,7.61 263.27,10.36 266.57,13.37 351.60,98.40"/>
     </edge>
     <edge id="MW" from="M" to="W" priority="2">
         <lane id="MW_0" index="0" allow="pedestrian" speed="13.89" length="198.00" width="2.00" shape="198.00,6.00 0.00,6.00"/>
@@ -50,7 +50,7 @@
         <lane id="WM_2" index="2" disallow="pedestrian bicycle" speed="13.89" length="198.00" width="3.50" shape="0.00,-1.75 198.00,-1.75"/>
     </edge>
 
-    <junction id="E" type="dead_end" x="400.00" y="0.00" incLanes="ME_0 ME_1 ME_2" intLanes="" shape="400.00,0.00 400.00,-7.00 400.00,0.00"/>
+    <junction id="E" type="dead_end" x="350.36" y="99.64" incLanes="ME_0 ME_1 ME_2" intLanes="" shape="350.36,99.64 355.31,94.69 350.36,99.64"/>
     <junction id="M" type="priority" x="200.00" y="0.00" incLanes="EM_0 EM_1 EM_2 WM_0 WM_1 WM_2 :M_w0_0" intLanes=":M_0_0 :M_0_1 :M_2_0 :M_2_1 :M_c0_0" shape="202.00,7.00 202.00,-7.00 198.00,-7.00 198.00,7.00">
         <request index="0" response="10000" foes="10000" cont="0"/>
         <request index="1" response="10000" foes="10000" cont="0"/>

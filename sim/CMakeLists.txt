@@ -5,9 +5,12 @@ add_library(clearance_sim
   svg_figure.cpp
   histogram_figure.cpp
   report.cpp
+  scenario.cpp
+  sumo_world.cpp
 )
 target_include_directories(clearance_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(clearance_sim PUBLIC clearance_controller fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(clearance_sim PUBLIC clearance_controller fmt::fmt nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp SUMO::libsumocpp)
 
 # The `clearance` program: one subcommand per file.
 add_executable(clearance
