@@ -6,6 +6,8 @@ add_library(clearance_sim
   histogram_figure.cpp
   report.cpp
   scenario.cpp
+  route_path.cpp
+  planner.cpp
   sumo_world.cpp
 )
 target_include_directories(clearance_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

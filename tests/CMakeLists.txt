@@ -9,6 +9,7 @@ add_executable(controller_tests
   test_condensed_problem.cpp
   test_mpc_solvers.cpp
   test_object_selector.cpp
+  test_tube_builder.cpp
   test_problem_json.cpp
   test_receding_horizon_controller.cpp
 )
@@ -65,3 +66,12 @@ endforeach()
 add_test(NAME golden.oracle_selftest COMMAND ${CLEARANCE_ORACLE_PYTHON}
   ${CMAKE_CURRENT_SOURCE_DIR}/oracle/test_reference_ocp.py)
 set_tests_properties(golden.oracle_selftest PROPERTIES LABELS golden TIMEOUT 300)
+
+# Planner tests (route path, planner) on hand-built road models: no SUMO needed.
+add_executable(planner_tests
+  test_main.cpp
+  test_route_path.cpp
+  test_planner.cpp
+)
+target_link_libraries(planner_tests PRIVATE clearance_sim Catch2::Catch2 fmt::fmt)
+catch_discover_tests(planner_tests)

@@ -1,0 +1,151 @@
+#include "tube_builder.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "input_error.h"
+
+namespace clearance {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Extent {
+  double lon_min, lon_max, lat_min, lat_max;
+};
+
+// Extent of `box` in the frame of `ref` (longitudinal along θ̄, lateral to its left).
+Extent ExtentIn(const OrientedBox& box, const ReferencePose& ref) {
+  const double c = std::cos(ref.theta), s = std::sin(ref.theta);
+  const double bc = std::cos(box.heading), bs = std::sin(box.heading);
+  Extent e{INFINITY, -INFINITY, INFINITY, -INFINITY};
+  for (const double fl : {-0.5, 0.5}) {
+    for (const double fw : {-0.5, 0.5}) {
+      const double px = box.x + fl * box.length * bc - fw * box.width * bs - ref.x;
+      const double py = box.y + fl * box.length * bs + fw * box.width * bc - ref.y;
+      const double lon = px * c + py * s;
+      const double lat = -px * s + py * c;
+      e.lon_min = std::min(e.lon_min, lon);
+      e.lon_max = std::max(e.lon_max, lon);
+      e.lat_min = std::min(e.lat_min, lat);
+      e.lat_max = std::max(e.lat_max, lat);
+    }
+  }
+  return e;
+}
+
+void RequireNonNegative(double v, const std::string& name) {
+  if (!std::isfinite(v) || v < 0.0) throw InputError(fmt::format("{}: must be finite and >= 0, got {}", name, v));
+}
+
+void RequireFinite(double v, const std::string& name) {
+  if (!std::isfinite(v)) throw InputError(fmt::format("{}: must be finite, got {}", name, v));
+}
+
+bool LateralOverlap(const Extent& e, double lo, double hi) { return e.lat_max > lo && e.lat_min < hi; }
+
+}  // namespace
+
+void TubeSettings::Validate(const std::string& where) const {
+  RequireNonNegative(object_margin, where + ".object_margin");
+  RequireNonNegative(junction_tube, where + ".junction_tube");
+  RequireNonNegative(reach_free_distance, where + ".reach_free_distance");
+}
+
+double JunctionWeight(double distance, double taper) {
+  if (distance <= 0.0) return 1.0;
+  if (distance >= taper) return 0.0;
+  return 0.5 * (1.0 + std::cos(kPi * distance / taper));
+}
+
+std::vector<TubeBounds> BuildTube(const std::vector<ReferencePose>& refs, const std::vector<StageRoad>& roads,
+                                  const EgoFootprint& ego, const std::vector<PredictedObject>& objects,
+                                  const TubeSettings& settings) {
+  settings.Validate("tube");
+  if (roads.size() != refs.size()) {
+    throw InputError(fmt::format("tube roads: {} entries for {} reference poses", roads.size(), refs.size()));
+  }
+  for (size_t i = 0; i < objects.size(); ++i) {
+    if (objects[i].footprints.size() != refs.size()) {
+      throw InputError(fmt::format("objects[{}] ('{}').footprints: {} entries, expected {}", i, objects[i].id,
+                                   objects[i].footprints.size(), refs.size()));
+    }
+  }
+  const double hw = 0.5 * ego.width;
+  const double m = settings.object_margin;
+  std::vector<TubeBounds> out(refs.size());
+  for (size_t k = 0; k < refs.size(); ++k) {
+    const StageRoad& r = roads[k];
+    const std::string where = fmt::format("tube roads[{}]", k);
+    for (const auto& [name, v] : {std::pair<const char*, double>{"left_edge", r.left_edge},
+                                  {"right_edge", r.right_edge}, {"left_reach", r.left_reach},
+                                  {"right_reach", r.right_reach}, {"left_strip", r.left_strip},
+                                  {"right_strip", r.right_strip}, {"junction_weight", r.junction_weight}}) {
+      RequireFinite(v, where + "." + name);
+    }
+    if (r.right_edge > r.left_edge) {
+      throw InputError(fmt::format("{}: right_edge {} is left of left_edge {}", where, r.right_edge, r.left_edge));
+    }
+    if (r.left_reach < r.left_edge || r.right_reach > r.right_edge) {
+      throw InputError(fmt::format("{}: reach edges must lie beyond the edges (left_reach {} < left_edge {} or "
+                                   "right_reach {} > right_edge {})",
+                                   where, r.left_reach, r.left_edge, r.right_reach, r.right_edge));
+    }
+    if (r.junction_weight < 0.0 || r.junction_weight > 1.0) {
+      throw InputError(fmt::format("{}.junction_weight: must be in [0, 1], got {}", where, r.junction_weight));
+    }
+
+    // Which reach strips are free of objects near the ego at this stage.
+    const double lon_lo = -ego.rear_overhang - settings.reach_free_distance;
+    const double lon_hi = ego.front() + settings.reach_free_distance;
+    bool left_free = true, right_free = true;
+    for (const PredictedObject& o : objects) {
+      const Extent e = ExtentIn(o.footprints[k], refs[k]);
+      if (e.lon_max < lon_lo || e.lon_min > lon_hi) continue;
+      if (r.left_strip > r.left_edge && LateralOverlap(e, r.left_edge, r.left_strip)) left_free = false;
+      if (r.right_strip < r.right_edge && LateralOverlap(e, r.right_strip, r.right_edge)) right_free = false;
+    }
+    const double left = left_free ? r.left_reach : r.left_edge;
+    const double right = right_free ? r.right_reach : r.right_edge;
+
+    // 1. map, 2. junction.
+    double e_max = left - hw, e_min = right + hw;
+    bool collapsed = false;
+    if (e_min > e_max) {
+      e_min = e_max = 0.5 * (e_min + e_max);
+      collapsed = true;
+    }
+    const double lam = r.junction_weight;
+    const double J = settings.junction_tube;
+    e_max = (1.0 - lam) * e_max + lam * std::min(e_max, J);
+    e_min = (1.0 - lam) * e_min + lam * std::max(e_min, -J);
+    if (e_min > e_max) {  // only when the map tube lies entirely beyond ±J: keep it a point
+      e_min = e_max = 0.5 * (e_min + e_max);
+      collapsed = true;
+    }
+    const double map_min = e_min, map_max = e_max;
+
+    // 3. objects.
+    for (const PredictedObject& o : objects) {
+      const Extent e = ExtentIn(o.footprints[k], refs[k]);
+      if (e.lon_max < -ego.rear_overhang - m || e.lon_min > ego.front() + m) continue;
+      if (0.5 * (e.lat_min + e.lat_max) >= 0.0) {
+        e_max = std::min(e_max, e.lat_min - m - hw);
+      } else {
+        e_min = std::max(e_min, e.lat_max + m + hw);
+      }
+    }
+    // 4. never inverted.
+    if (e_min > e_max) {
+      const double mid = std::clamp(0.5 * (e_min + e_max), map_min, map_max);
+      e_min = e_max = mid;
+      collapsed = true;
+    }
+    out[k] = {e_min, e_max, collapsed};
+  }
+  return out;
+}
+
+}  // namespace clearance

@@ -1,0 +1,129 @@
+#pragma once
+// Hand-built road models for the route-path and planner tests, for either traffic side.
+// Lane layout as netconvert's guesses make it: index 0 sidewalk, 1 bike lane, 2 car lane, the
+// kerb on the left of travel when lefthand (RoadModel::kerb_sign), on the right otherwise.
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "object_geometry.h"
+#include "road_model.h"
+#include "tracked_object.h"
+
+namespace clearance::testing {
+
+using sim::LaneGeometry;
+using sim::Point;
+using sim::Polyline;
+using sim::RoadModel;
+
+constexpr double kCarWidth = 3.2, kBikeWidth = 1.5, kWalkWidth = 2.0;
+
+/// Adds a straight edge whose car lane runs along `car` (two points); bike lane and sidewalk
+/// (optional) are offset toward the kerb. Returns the car lane id.
+inline std::string AddEdge(RoadModel* road, const std::string& edge, const Polyline& car, bool bike = true,
+                           bool sidewalk = true) {
+  const Point d = (car.back() - car.front()).normalized();
+  const Point kerb = road->kerb_sign() * Point(-d.y(), d.x());  // toward the kerb
+  std::vector<LaneGeometry> lanes;
+  auto offset = [&](double o) {
+    Polyline p;
+    for (const Point& q : car) p.push_back(q + o * kerb);
+    return p;
+  };
+  if (sidewalk) {
+    LaneGeometry w;
+    w.sidewalk = true;
+    w.allows_cars = false;
+    w.width = kWalkWidth;
+    w.shape = offset(0.5 * kCarWidth + (bike ? kBikeWidth : 0.0) + 0.5 * kWalkWidth);
+    lanes.push_back(w);
+  }
+  if (bike) {
+    LaneGeometry b;
+    b.bike_lane = true;
+    b.allows_cars = false;
+    b.width = kBikeWidth;
+    b.shape = offset(0.5 * kCarWidth + 0.5 * kBikeWidth);
+    lanes.push_back(b);
+  }
+  LaneGeometry c;
+  c.width = kCarWidth;
+  c.shape = car;
+  lanes.push_back(c);
+  for (size_t i = 0; i < lanes.size(); ++i) {
+    lanes[i].index = static_cast<int>(i);
+    lanes[i].edge = edge;
+    lanes[i].id = edge + "_" + std::to_string(i);
+    road->edge_lanes[edge].push_back(lanes[i].id);
+    road->lanes[lanes[i].id] = lanes[i];
+  }
+  return lanes.back().id;
+}
+
+/// A 100 m (by default) two-way street along x with the centre line at y = 0: edge "AB" toward
+/// +x, "BA" back; car lanes AB_2 at y = kerb_sign·1.6, BA_2 at −kerb_sign·1.6.
+inline RoadModel StraightStreet(bool lefthand, double length = 100.0, bool bike = true) {
+  RoadModel road;
+  road.lefthand = lefthand;
+  const double k = road.kerb_sign();
+  AddEdge(&road, "AB", {Point(0, k * 1.6), Point(length, k * 1.6)}, bike);
+  AddEdge(&road, "BA", {Point(length, -k * 1.6), Point(0, -k * 1.6)}, bike);
+  return road;
+}
+
+/// An L: edge "AJ" along +x from (0,0) to (50,0), a junction-internal lane ":J_0_0" turning by
+/// a quarter circle of `radius` (left when turn = +1, right when −1) given as a coarse polyline
+/// (`arc_points` points), then edge "JB" straight on for 80 m. Only the car lanes are connected.
+inline RoadModel LJunction(bool lefthand, double turn, double radius = 20.0, int arc_points = 10) {
+  RoadModel road;
+  road.lefthand = lefthand;
+  const std::string a = AddEdge(&road, "AJ", {Point(0, 0), Point(50, 0)});
+  const Point end(50 + radius, turn * radius);
+  const std::string b = AddEdge(&road, "JB", {end, end + Point(0, turn * 80.0)});
+  LaneGeometry j;
+  j.id = ":J_0_0";
+  j.edge = ":J_0";
+  j.internal = true;
+  j.width = kCarWidth;
+  const Point c(50, turn * radius);
+  for (int i = 0; i < arc_points; ++i) {
+    const double phi = 0.5 * 3.14159265358979323846 * i / (arc_points - 1);
+    j.shape.push_back(c + radius * Point(std::sin(phi), -turn * std::cos(phi)));
+  }
+  j.successors = {b};
+  j.via = {""};
+  road.lanes[j.id] = j;
+  road.lanes[a].successors = {b};
+  road.lanes[a].via = {j.id};
+  return road;
+}
+
+/// An object of constant velocity: N+1 predicted footprints.
+inline sim::TrackedObject MovingObject(const std::string& id, ObjectClass c, const OrientedBox& box,
+                                       const Point& velocity, int N, double Ts, bool is_static = false) {
+  sim::TrackedObject o;
+  o.id = id;
+  o.object_class = c;
+  o.box = box;
+  o.velocity = velocity;
+  o.is_static = is_static;
+  for (int k = 0; k <= N; ++k) {
+    OrientedBox b = box;
+    b.x += velocity.x() * k * Ts;
+    b.y += velocity.y() * k * Ts;
+    o.prediction.push_back(b);
+  }
+  return o;
+}
+
+/// The same object advanced by time t.
+inline sim::TrackedObject Advance(const sim::TrackedObject& o, double t, int N, double Ts) {
+  OrientedBox b = o.box;
+  b.x += o.velocity.x() * t;
+  b.y += o.velocity.y() * t;
+  return MovingObject(o.id, o.object_class, b, o.velocity, N, Ts, o.is_static);
+}
+
+}  // namespace clearance::testing

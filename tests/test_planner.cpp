@@ -1,0 +1,339 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "input_error.h"
+#include "planner.h"
+#include "planner_fixtures.h"
+
+using namespace clearance;
+using namespace clearance::sim;
+using namespace clearance::testing;
+
+namespace {
+
+const EgoFootprint kEgo;  // 4.084 × 1.73, rear overhang 0.658: front 3.426, half width 0.865
+const Horizon kHorizon;   // N 60, Ts 0.05
+constexpr double kHw = 0.865;
+
+PlannerInput At(double x, double y, double theta, double speed, std::vector<TrackedObject> objects = {}) {
+  PlannerInput in;
+  in.ego << x, y, theta, 0.0, 0.0;
+  in.speed = speed;
+  in.objects = std::move(objects);
+  return in;
+}
+
+// Tube bound on the kerb side and on the centre side, as magnitudes (positive toward that side).
+double KerbBound(const Stage& st, double kerb_sign) { return kerb_sign > 0 ? st.e_lat_max : -st.e_lat_min; }
+double CentreBound(const Stage& st, double kerb_sign) { return kerb_sign > 0 ? -st.e_lat_min : st.e_lat_max; }
+
+void CheckTubeOrdered(const PlannerOutput& out) {
+  REQUIRE(out.stages.size() == static_cast<size_t>(kHorizon.N + 1));
+  for (const Stage& st : out.stages) REQUIRE(st.e_lat_min <= st.e_lat_max);
+}
+
+}  // namespace
+
+TEST_CASE("planner: on a free street the reference is the lane centreline, sampled at the speeds") {
+  const bool lefthand = GENERATE(true, false);
+  CAPTURE(lefthand);
+  const RoadModel road = StraightStreet(lefthand, 200.0);
+  const double k = road.kerb_sign();
+  Planner planner(road, {"AB"}, PlannerSettings{}, kEgo, kHorizon);
+  const PlannerOutput out = planner.Plan(At(5.0, k * 1.6 + 0.2, 0.05, 0.0));
+  CheckTubeOrdered(out);
+  CHECK(out.lane == "AB_2");
+  CHECK(out.s == Approx(5.0).margin(1e-9));
+  CHECK(out.route_remaining == Approx(195.0).margin(1e-6));
+  double v_prev = 0.0;
+  for (int i = 0; i <= kHorizon.N; ++i) {
+    const Stage& st = out.stages[i];
+    CAPTURE(i);
+    CHECK(st.ref.y == Approx(k * 1.6).margin(1e-9));
+    CHECK(st.ref.theta == Approx(0.0).margin(1e-9));
+    CHECK(st.ref.kappa == Approx(0.0).margin(1e-9));
+    CHECK(st.v - v_prev <= 1.5 * 0.05 + 1e-12);  // max_accel
+    CHECK(st.v > v_prev);
+    if (i > 0) CHECK(out.stage_s[i] - out.stage_s[i - 1] == Approx(out.stages[i - 1].v * 0.05).margin(1e-12));
+    CHECK(st.ref.x == Approx(out.stage_s[i]).margin(1e-9));
+    v_prev = st.v;
+    // Kerb side: the car lane's edge; centre side: edge + oncoming_reach (0.5), minus half width.
+    CHECK(KerbBound(st, k) == Approx(1.6 - kHw).margin(1e-9));
+    CHECK(CentreBound(st, k) == Approx(1.6 + 0.5 - kHw).margin(1e-9));
+  }
+  CHECK(out.speed_command == Approx(1.5 * 0.05).margin(1e-12));
+  // Cruising: the speed stays at the target.
+  const PlannerOutput cruise = planner.Plan(At(20.0, k * 1.6, 0.0, 8.0));
+  for (const Stage& st : cruise.stages) CHECK(st.v == Approx(8.0).margin(1e-12));
+}
+
+TEST_CASE("planner: the tube never reaches over the sidewalk, a bike lane only when allowed") {
+  const bool lefthand = GENERATE(true, false);
+  CAPTURE(lefthand);
+  PlannerSettings s;
+  s.allow_bike_lane = true;
+  const RoadModel with_bike = StraightStreet(lefthand);
+  const double k = with_bike.kerb_sign();
+  Planner p1(with_bike, {"AB"}, s, kEgo, kHorizon);
+  const PlannerOutput o1 = p1.Plan(At(5.0, k * 1.6, 0.0, 8.0));
+  // Over the bike lane (1.5 m) up to the sidewalk's edge, not beyond.
+  for (const Stage& st : o1.stages) CHECK(KerbBound(st, k) == Approx(1.6 + kBikeWidth - kHw).margin(1e-9));
+
+  const RoadModel walk_only = StraightStreet(lefthand, 100.0, /*bike=*/false);
+  Planner p2(walk_only, {"AB"}, s, kEgo, kHorizon);
+  const PlannerOutput o2 = p2.Plan(At(5.0, k * 1.6, 0.0, 8.0));
+  for (const Stage& st : o2.stages) CHECK(KerbBound(st, k) == Approx(1.6 - kHw).margin(1e-9));
+}
+
+TEST_CASE("planner: an object on the kerb side cuts the kerb bound, on the correct side") {
+  const bool lefthand = GENERATE(true, false);
+  CAPTURE(lefthand);
+  const RoadModel road = StraightStreet(lefthand, 200.0);
+  const double k = road.kerb_sign();
+  // A cyclist riding on the line between car and bike lane, beside the ego, at the ego's speed:
+  // its near edge is at the lane edge (1.6), so the kerb bound is 1.6 − 0.3 − 0.865 = 0.435.
+  const TrackedObject cyclist = MovingObject("bike", ObjectClass::kCyclist, {11.0, k * (1.6 + 1.9), 0.0, 1.8, 0.6},
+                                             Point(8.0, 0.0), kHorizon.N, kHorizon.Ts);
+  Planner planner(road, {"AB"}, PlannerSettings{}, kEgo, kHorizon);
+  const PlannerOutput out = planner.Plan(At(10.0, k * 1.6, 0.0, 8.0, {cyclist}));
+  CheckTubeOrdered(out);
+  for (const Stage& st : out.stages) {
+    CHECK(KerbBound(st, k) == Approx(0.435).margin(1e-9));
+    CHECK(CentreBound(st, k) == Approx(1.6 + 0.5 - kHw).margin(1e-9));
+    CHECK(st.v == Approx(8.0).margin(1e-12));  // not in the path: no slowing
+  }
+  // The kerb is on the left in LHT: the left bound (e_max) is the one cut.
+  if (lefthand) {
+    CHECK(out.stages[0].e_lat_max == Approx(0.435).margin(1e-9));
+  } else {
+    CHECK(out.stages[0].e_lat_min == Approx(-0.435).margin(1e-9));
+  }
+}
+
+TEST_CASE("planner: the reach into the oncoming lane is withdrawn while oncoming traffic is near") {
+  const bool lefthand = GENERATE(true, false);
+  CAPTURE(lefthand);
+  const RoadModel road = StraightStreet(lefthand, 200.0);
+  const double k = road.kerb_sign();
+  const TrackedObject oncoming = MovingObject("car", ObjectClass::kCar, {60.0, -k * 1.6, 3.14159265358979, 4.5, 1.8},
+                                              Point(-8.0, 0.0), kHorizon.N, kHorizon.Ts);
+  Planner planner(road, {"AB"}, PlannerSettings{}, kEgo, kHorizon);
+  const PlannerOutput out = planner.Plan(At(10.0, k * 1.6, 0.0, 8.0, {oncoming}));
+  CheckTubeOrdered(out);
+  // Stage 0: the car's rear (57.75) is beyond the ego's front + 10 m (23.4): reach kept.
+  CHECK(CentreBound(out.stages[0], k) == Approx(1.6 + 0.5 - kHw).margin(1e-9));
+  // Stage 60 (3 s): ego front at 37.4, car at 33.75..38.25: the lane is occupied, no reach.
+  CHECK(CentreBound(out.stages[60], k) == Approx(1.6 - kHw).margin(1e-9));
+  for (const Stage& st : out.stages) CHECK(st.v == Approx(8.0).margin(1e-12));  // in its own lane
+}
+
+TEST_CASE("planner: L-junction reference, tube shrinking before and inside the junction") {
+  const bool lefthand = GENERATE(true, false);
+  const double turn = GENERATE(1.0, -1.0);
+  CAPTURE(lefthand, turn);
+  const RoadModel road = LJunction(lefthand, turn, 20.0);
+  PlannerSettings s;
+  Planner planner(road, {"AJ", "JB"}, s, kEgo, kHorizon);
+  const RoutePath& path = planner.path();
+  const RoutePiece& arc = path.pieces()[1];
+
+  // Far from the junction the tube is the open-road tube.
+  const PlannerOutput far = planner.Plan(At(2.0, 0.0, 0.0, 3.0));
+  CHECK(far.stages[0].e_lat_max - far.stages[0].e_lat_min == Approx(2 * (1.6 - kHw)).margin(1e-9));
+
+  // Approaching: the width shrinks monotonically, to 2·junction_tube inside.
+  Planner p2(road, {"AJ", "JB"}, s, kEgo, kHorizon);
+  const PlannerOutput out = p2.Plan(At(38.0, 0.0, 0.0, 7.0));
+  CheckTubeOrdered(out);
+  bool inside = false;
+  for (int i = 0; i <= kHorizon.N; ++i) {
+    CAPTURE(i, out.stage_s[i]);
+    const Stage& st = out.stages[i];
+    const double width = st.e_lat_max - st.e_lat_min;
+    if (i > 0 && out.stage_s[i] < arc.s_begin) {
+      CHECK(width <= out.stages[i - 1].e_lat_max - out.stages[i - 1].e_lat_min + 1e-12);
+    }
+    if (out.stage_s[i] > arc.s_begin + 0.5 && out.stage_s[i] < arc.s_end - 0.5) {
+      inside = true;
+      CHECK(st.e_lat_max == Approx(s.junction_tube).margin(1e-9));
+      CHECK(st.e_lat_min == Approx(-s.junction_tube).margin(1e-9));
+    }
+  }
+  CHECK(inside);
+  CHECK(out.stages[0].e_lat_max - out.stages[0].e_lat_min < 2 * (1.6 - kHw) - 0.02);  // 12 m before: shrinking
+
+  // In the turn: curvature 1/R within 10%, speed within the lateral-acceleration limit.
+  Planner p3(road, {"AJ", "JB"}, s, kEgo, kHorizon);
+  const double s_mid = 0.5 * (arc.s_begin + arc.s_end);
+  const ReferencePose mid = path.At(s_mid - 5.0);
+  const PlannerOutput turn_out = p3.Plan(At(mid.x, mid.y, mid.theta, 5.0));
+  CHECK(turn_out.lane == ":J_0_0");
+  bool checked = false;
+  for (int i = 0; i <= kHorizon.N; ++i) {
+    if (std::abs(turn_out.stage_s[i] - s_mid) < 3.0) {
+      CHECK(turn_out.stages[i].ref.kappa == Approx(turn / 20.0).epsilon(0.10));
+      checked = true;
+    }
+    // v ≤ sqrt(a_lat / |κ|) with a_lat = 2 m/s² (1% for interpolating between samples).
+    const double kap = std::abs(path.At(turn_out.stage_s[i]).kappa);
+    if (kap > 1e-3) CHECK(turn_out.stages[i].v <= 1.01 * std::sqrt(2.0 / kap));
+  }
+  CHECK(checked);
+}
+
+TEST_CASE("planner: closed loop stops behind a stopped leader with the standstill gap") {
+  const bool lefthand = GENERATE(true, false);
+  CAPTURE(lefthand);
+  const RoadModel road = StraightStreet(lefthand, 200.0);
+  const double k = road.kerb_sign();
+  const PlannerSettings s;
+  const TrackedObject leader = MovingObject("leader", ObjectClass::kCar, {70.0, k * 1.6, 0.0, 4.5, 1.8},
+                                            Point(0.0, 0.0), kHorizon.N, kHorizon.Ts);
+  Planner planner(road, {"AB"}, s, kEgo, kHorizon);
+  double x = 5.0, v = 8.0;
+  for (int step = 0; step < 600; ++step) {
+    const PlannerOutput out = planner.Plan(At(x, k * 1.6, 0.0, v, {leader}));
+    CheckTubeOrdered(out);
+    REQUIRE(out.speed_command >= 0.0);
+    REQUIRE(v - out.speed_command <= s.emergency_decel * kHorizon.Ts + 1e-12);
+    v = out.speed_command;
+    x += v * kHorizon.Ts;
+    REQUIRE(x + kEgo.front() < 70.0 - 2.25);  // never touches it
+  }
+  const double gap = 70.0 - 2.25 - (x + kEgo.front());
+  CHECK(v < 0.05);
+  CHECK(gap >= s.standstill_gap - 0.3);
+  CHECK(gap <= s.standstill_gap + 1.0);
+}
+
+TEST_CASE("planner: yields to a pedestrian crossing in the path, not to one on the sidewalk") {
+  const bool lefthand = GENERATE(true, false);
+  CAPTURE(lefthand);
+  const RoadModel road = StraightStreet(lefthand, 200.0);
+  const double k = road.kerb_sign();
+  const PlannerSettings s;
+  // Standing on the sidewalk beside the path: no effect.
+  {
+    const TrackedObject ped = MovingObject("p", ObjectClass::kPedestrian, {40.0, k * 5.5, 0.0, 0.5, 0.5},
+                                           Point(0, 0), kHorizon.N, kHorizon.Ts, true);
+    Planner planner(road, {"AB"}, s, kEgo, kHorizon);
+    const PlannerOutput out = planner.Plan(At(20.0, k * 1.6, 0.0, 8.0, {ped}));
+    for (const Stage& st : out.stages) CHECK(st.v == Approx(8.0).margin(1e-12));
+  }
+  // Crossing from the kerb toward the centre at 0.8 m/s, starting on the sidewalk edge: it is
+  // in the ego's lane from about 2.5 s to 5.6 s, when the ego would be there.
+  TrackedObject ped = MovingObject("p", ObjectClass::kPedestrian, {40.0, k * 4.7, 0.0, 0.5, 0.5},
+                                   Point(0, -k * 0.8), kHorizon.N, kHorizon.Ts);
+  Planner planner(road, {"AB"}, s, kEgo, kHorizon);
+  double x = 10.0, v = 8.0, t = 0.0, min_v = 8.0;
+  for (int step = 0; step < 400; ++step) {
+    const TrackedObject now = Advance(ped, t, kHorizon.N, kHorizon.Ts);
+    const PlannerOutput out = planner.Plan(At(x, k * 1.6, 0.0, v, {now}));
+    v = out.speed_command;
+    min_v = std::min(min_v, v);
+    x += v * kHorizon.Ts;
+    t += kHorizon.Ts;
+    // While the pedestrian is within the ego's lane (± half width + its half size), the ego's
+    // front stays behind it.
+    const double lat = k * (now.box.y - k * 1.6);
+    if (std::abs(lat) < kHw + 0.25) REQUIRE(x + kEgo.front() < 40.0 - 0.25);
+  }
+  CHECK(min_v < 0.1);  // it stopped
+  CHECK(x > 60.0);     // and drove on once the pedestrian had crossed
+}
+
+TEST_CASE("planner: the reference moves around a protruding parked car, smoothly and collision-free") {
+  const bool lefthand = GENERATE(true, false);
+  CAPTURE(lefthand);
+  const RoadModel road = StraightStreet(lefthand, 200.0);
+  const double k = road.kerb_sign();
+  const PlannerSettings s;  // clearance 0.5
+  // Parked in the bike lane, protruding 0.6 m into the car lane (near edge 1.0 m from the lane centre).
+  const OrientedBox car{60.0, k * (1.6 + 1.9), 0.0, 4.5, 1.8};
+  const TrackedObject parked = MovingObject("parked", ObjectClass::kStatic, car, Point(0, 0), kHorizon.N,
+                                            kHorizon.Ts, /*is_static=*/true);
+  const double needed = kHw + s.static_obstacle_clearance - 1.0;  // 0.365 toward the centre
+  Planner planner(road, {"AB"}, s, kEgo, kHorizon);
+  ReferencePose pose{5.0, k * 1.6, 0.0, 0.0};
+  double v = 8.0, max_shift = 0.0, min_gap = 1e9;
+  PlannerOutput prev;
+  for (int step = 0; step < 300; ++step) {
+    const PlannerOutput out = planner.Plan(At(pose.x, pose.y, pose.theta, v, {parked}));
+    CheckTubeOrdered(out);
+    for (int i = 0; i <= kHorizon.N; ++i) {
+      const double shift = out.shift[i];
+      max_shift = std::max(max_shift, -k * shift);
+      CHECK(-k * shift >= -1e-12);  // toward the centre only
+      if (i > 0) CHECK(std::abs(shift - out.shift[i - 1]) < 0.02);  // smooth ramp
+      // The reference itself is collision-free: the kerb bound never closes in on it.
+      CHECK(KerbBound(out.stages[i], k) >= s.static_obstacle_clearance - s.object_margin - 1e-6);
+    }
+    // Consistent from step to step: the shift depends on the arc length only.
+    if (step > 0) {
+      for (int i = 0; i + 1 <= kHorizon.N; ++i) {
+        CHECK(out.stage_s[i] == Approx(prev.stage_s[i + 1]).margin(1e-6));
+        CHECK(out.shift[i] == Approx(prev.shift[i + 1]).margin(1e-6));
+      }
+    }
+    CHECK(out.speed_command == Approx(8.0).margin(1e-9));  // passes without slowing
+    // Perfect tracking: the ego is where stage 1 said.
+    pose = out.stages[1].ref;
+    v = out.speed_command;
+    const BoxSeparation sep = Separation(kEgo.At(pose.x, pose.y, pose.theta), car);
+    if (sep.longitudinal_overlap) min_gap = std::min(min_gap, sep.lateral);
+    prev = out;
+  }
+  CHECK(pose.x > 80.0);
+  CHECK(max_shift == Approx(needed).margin(0.01));
+  CHECK(min_gap >= s.static_obstacle_clearance - 0.02);
+  CHECK(pose.y == Approx(k * 1.6).margin(1e-6));  // back on the centreline afterwards
+}
+
+TEST_CASE("planner: no room beside an object gives a collapsed, never inverted, tube") {
+  const RoadModel road = StraightStreet(true, 200.0);
+  // Two cyclists squeezing the ego from both sides, riding along with it.
+  const TrackedObject a = MovingObject("a", ObjectClass::kCyclist, {12.0, 1.6 + 0.9, 0.0, 1.8, 0.6}, Point(8, 0),
+                                       kHorizon.N, kHorizon.Ts);
+  const TrackedObject b = MovingObject("b", ObjectClass::kCyclist, {12.0, 1.6 - 0.9, 0.0, 1.8, 0.6}, Point(8, 0),
+                                       kHorizon.N, kHorizon.Ts);
+  Planner planner(road, {"AB"}, PlannerSettings{}, kEgo, kHorizon);
+  const PlannerOutput out = planner.Plan(At(10.0, 1.6, 0.0, 8.0, {a, b}));
+  CheckTubeOrdered(out);
+  CHECK(out.tube_collapsed);
+  CHECK(out.stages[0].e_lat_min == Approx(out.stages[0].e_lat_max).margin(1e-12));
+}
+
+TEST_CASE("planner: bad input is an InputError naming the field") {
+  const RoadModel road = StraightStreet(true);
+  const PlannerSettings ok;
+  REQUIRE_THROWS_WITH(Planner(road, {"AB", "nowhere"}, ok, kEgo, kHorizon),
+                      Catch::Contains("route[1]") && Catch::Contains("nowhere"));
+  RoadModel walk = road;
+  walk.lanes["AB_2"].allows_cars = false;
+  REQUIRE_THROWS_WITH(Planner(walk, {"AB"}, ok, kEgo, kHorizon), Catch::Contains("no lane open to cars"));
+
+  PlannerSettings bad = ok;
+  bad.emergency_decel = 2.0;  // below max_decel 3.0
+  REQUIRE_THROWS_WITH(Planner(road, {"AB"}, bad, kEgo, kHorizon), Catch::Contains("planner.emergency_decel"));
+  bad = ok;
+  bad.target_speed = -1.0;
+  REQUIRE_THROWS_WITH(Planner(road, {"AB"}, bad, kEgo, kHorizon), Catch::Contains("planner.target_speed"));
+  bad = ok;
+  bad.oncoming_reach = NAN;
+  REQUIRE_THROWS_WITH(Planner(road, {"AB"}, bad, kEgo, kHorizon), Catch::Contains("planner.oncoming_reach"));
+  bad = ok;
+  bad.path.spacing = 0.0;
+  REQUIRE_THROWS_WITH(Planner(road, {"AB"}, bad, kEgo, kHorizon), Catch::Contains("planner.path.spacing"));
+  Horizon h;
+  h.Ts = 0.0;
+  REQUIRE_THROWS_WITH(Planner(road, {"AB"}, ok, kEgo, h), Catch::Contains("horizon.Ts"));
+
+  Planner planner(road, {"AB"}, ok, kEgo, kHorizon);
+  TrackedObject o = MovingObject("short", ObjectClass::kCar, {30, 1.6, 0, 4, 1.8}, Point(0, 0), 10, 0.05);
+  REQUIRE_THROWS_WITH(planner.Plan(At(5.0, 1.6, 0.0, 8.0, {o})),
+                      Catch::Contains("objects[0]") && Catch::Contains("prediction"));
+  REQUIRE_THROWS_WITH(planner.Plan(At(5.0, 1.6, 0.0, -1.0)), Catch::Contains("speed"));
+  REQUIRE_THROWS_WITH(planner.Plan(At(NAN, 1.6, 0.0, 1.0)), Catch::Contains("ego[0]"));
+}
