@@ -156,6 +156,7 @@ struct SumoWorld::Impl {
   fs::path tmp;
   RoadModel road;
   std::map<std::string, std::set<std::string>> allowed;  // lane → vClasses ("all" if unrestricted)
+  std::map<std::string, double> lane_length;             // lane → SUMO's length [m]
   State ego_start = State::Zero();
   double ego_start_speed = 0.0;
   State commanded = State::Zero();
@@ -227,6 +228,7 @@ struct SumoWorld::Impl {
         g.via.push_back(c.approachedInternal);
       }
       allowed[id] = classes;
+      lane_length[id] = libsumo::Lane::getLength(id);
       road.lanes[id] = std::move(g);
     }
     for (const std::string& edge : libsumo::Edge::getIDList()) {
@@ -285,7 +287,7 @@ struct SumoWorld::Impl {
   const LaneGeometry& CheckLanePosition(const LanePosition& at, const std::string& where) const {
     const auto it = road.lanes.find(at.lane);
     if (it == road.lanes.end()) Fail(where + ".lane", fmt::format("lane '{}' is not in map '{}'", at.lane, scenario.map));
-    const double len = PolylineLength(it->second.shape);
+    const double len = lane_length.at(at.lane);
     if (at.pos > len) Fail(where + ".pos", fmt::format("{} m is beyond the end of lane '{}' ({} m long)", at.pos, at.lane, len));
     return it->second;
   }
@@ -315,7 +317,7 @@ struct SumoWorld::Impl {
       const PolylinePoint spot = Spot(a.at, lane);
       const double heading = spot.heading + a.heading_offset_deg * kPi / 180.0;
       const Point front = spot.point + 0.5 * L * Point(std::cos(heading), std::sin(heading));
-      const double len = PolylineLength(road.lanes.at(park_lane).shape);
+      const double len = lane_length.at(park_lane);
       const double p = std::clamp(a.at.pos, 1.0, std::max(1.0, len - 1.0));
       out << fmt::format("  <vType id=\"type_{0}\" vClass=\"passenger\" length=\"{1}\" width=\"{2}\"/>\n", a.id, L, W);
       out << fmt::format("  <parkingArea id=\"park_{0}\" lane=\"{1}\" startPos=\"{2}\" endPos=\"{3}\" roadsideCapacity=\"0\">\n",
@@ -342,6 +344,14 @@ struct SumoWorld::Impl {
     return type;
   }
 
+  void CheckDepartPos(const AgentConfig& a, const std::string& where, const std::string& vclass) const {
+    const double len = lane_length.at(LaneFor(a.route.front(), vclass));
+    if (a.depart_pos > len) {
+      Fail(where + ".depart_pos", fmt::format("{} m is beyond the end of edge '{}' ({} m long)", a.depart_pos,
+                                              a.route.front(), len));
+    }
+  }
+
   void AddAgents(double depart_offset) {
     for (size_t i = 0; i < scenario.agents.size(); ++i) {
       const AgentConfig& a = scenario.agents[i];
@@ -359,7 +369,7 @@ struct SumoWorld::Impl {
             if (walk.empty()) Fail(where + ".at.lane", fmt::format("edge '{}' has no sidewalk to start from", lane.edge));
             const PolylinePoint spot = Spot(a.at, lane);
             const std::string type = NewType("DEFAULT_PEDTYPE", a.id, L, W, 0.0);
-            const double len = PolylineLength(road.lanes.at(walk).shape);
+            const double len = lane_length.at(walk);
             libsumo::Person::add(a.id, lane.edge, std::clamp(a.at.pos, 0.0, len), libsumo::DEPARTFLAG_NOW, type);
             libsumo::Person::appendWaitingStage(a.id, 1e7, "standing");
             standing.push_back({a.id, lane.edge, spot.point, spot.heading});
@@ -369,9 +379,10 @@ struct SumoWorld::Impl {
           }
           case AgentKind::kWalkingPedestrian: {
             CheckRoute(a.route, where + ".route", "pedestrian");
+            CheckDepartPos(a, where, "pedestrian");
             const std::string type = NewType("DEFAULT_PEDTYPE", a.id, L, W, a.speed);
             const std::string last = LaneFor(a.route.back(), "pedestrian");
-            const double arrival = a.arrival_pos >= 0 ? a.arrival_pos : PolylineLength(road.lanes.at(last).shape);
+            const double arrival = a.arrival_pos >= 0 ? a.arrival_pos : lane_length.at(last);
             libsumo::Person::add(a.id, a.route.front(), a.depart_pos, a.depart + depart_offset, type);
             libsumo::Person::appendWalkingStage(a.id, a.route, arrival, -1, a.speed > 0 ? a.speed : -1);
             person_size[a.id] = {L, W};
@@ -381,6 +392,7 @@ struct SumoWorld::Impl {
           case AgentKind::kCar: {
             const bool bike = a.kind == AgentKind::kCyclist;
             CheckRoute(a.route, where + ".route", bike ? "bicycle" : "passenger");
+            CheckDepartPos(a, where, bike ? "bicycle" : "passenger");
             const std::string type = NewType(bike ? "DEFAULT_BIKETYPE" : "DEFAULT_VEHTYPE", a.id, L, W, a.speed);
             libsumo::Route::add("route_" + a.id, a.route);
             libsumo::Vehicle::add(a.id, "route_" + a.id, type, fmt::format("{}", a.depart + depart_offset), "best",
@@ -417,7 +429,7 @@ struct SumoWorld::Impl {
     CheckRoute(e.route, "ego.route", "passenger");
     const std::string lane_id = LaneFor(e.route.front(), "passenger");
     const LaneGeometry& lane = road.lanes.at(lane_id);
-    const double len = PolylineLength(lane.shape);
+    const double len = lane_length.at(lane_id);
     if (e.start_pos + ego.front() > len) {
       Fail("ego.start_pos", fmt::format("{} m plus the ego's front ({} m) is beyond the end of lane '{}' ({} m)",
                                         e.start_pos, ego.front(), lane_id, len));
