@@ -9,6 +9,7 @@ add_library(clearance_sim
   route_path.cpp
   planner.cpp
   sumo_world.cpp
+  closed_loop.cpp
 )
 target_include_directories(clearance_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(clearance_sim PUBLIC clearance_controller fmt::fmt nlohmann_json::nlohmann_json
@@ -18,6 +19,7 @@ target_link_libraries(clearance_sim PUBLIC clearance_controller fmt::fmt nlohman
 add_executable(clearance
   main.cpp
   solve_command.cpp
+  run_command.cpp
 )
 target_link_libraries(clearance PRIVATE clearance_sim clearance_controller CLI11::CLI11 fmt::fmt)
 set_target_properties(clearance PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -12,5 +12,6 @@ namespace clearance::cli {
 using Runner = std::function<int()>;
 
 void AddSolveCommand(CLI::App& app, Runner* run);
+void AddRunCommand(CLI::App& app, Runner* run);
 
 }  // namespace clearance::cli

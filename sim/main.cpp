@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   clearance::cli::Runner run;
   clearance::cli::AddSolveCommand(app, &run);
+  clearance::cli::AddRunCommand(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
