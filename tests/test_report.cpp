@@ -1,0 +1,216 @@
+// Suite reports rebuilt from synthetic run directories (sim/report.h): statistics, the
+// clearance CSVs, failures, shard manifests and the byte-identical merge of shards.
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "input_error.h"
+#include "report.h"
+#include "run_outputs.h"
+
+using namespace clearance;
+using namespace clearance::sim;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string Read(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+fs::path Scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("clearance_test_report_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// A straight run past one agent at lateral centre offset y (box width 0.5 → clearance
+// |y| − 0.25 − 0.865); solve time `ms` per step.
+RunRecord PassRun(const std::string& name, bool biasing, ObjectClass cls, double y, double ms) {
+  RunRecord r;
+  r.scenario = name;
+  r.biasing = biasing;
+  r.seed = 11;
+  for (int k = 0; k < 120; ++k) {
+    StepRecord s;
+    s.time = k * r.Ts;
+    s.speed = 5.0;
+    s.ego << 0.25 * k, 0.0, 0.0, 0.0, 0.0;
+    s.e_lat_min = -1;
+    s.e_lat_max = 1;
+    s.solve_time = 1e-3 * ms;
+    s.iterations = biasing ? 8 : 5;
+    AgentSample a;
+    a.id = "agent";
+    a.object_class = cls;
+    a.box = {20.0, y, 0.0, 1.0, 0.5};
+    s.agents.push_back(a);
+    r.steps.push_back(s);
+  }
+  return r;
+}
+
+struct Unit {
+  std::string name;
+  ObjectClass cls;
+  double y_nominal, y_biasing;
+};
+const Unit kUnits[] = {{"peds", ObjectClass::kPedestrian, 2.0, 2.5},
+                       {"bikes", ObjectClass::kCyclist, -2.2, -3.0},
+                       {"cars", ObjectClass::kCar, 2.4, 2.6}};
+
+// Writes the units with index % shards == shard into dir (run dirs + its manifest).
+void WriteShard(const fs::path& dir, int shard, int shards, double ms) {
+  ShardManifest m;
+  m.suite = "synthetic";
+  m.shard = shard;
+  m.shards = shards;
+  m.units = 3;
+  for (int u = 0; u < 3; ++u) {
+    if (u % shards != shard) continue;
+    for (const Variant v : kVariants) {
+      const bool b = v == Variant::kBiasing;
+      RunEntry e;
+      e.unit = u;
+      e.name = kUnits[u].name;
+      e.variant = v;
+      e.dir = fmt::format("runs/{}/{}", e.name, VariantName(v));
+      e.ok = true;
+      const RunRecord r = PassRun(e.name, b, kUnits[u].cls, b ? kUnits[u].y_biasing : kUnits[u].y_nominal, ms);
+      WriteRunOutputs((dir / e.dir).string(), r, ComputeMetrics(r), {"nlopt-slsqp"});
+      m.runs.push_back(e);
+    }
+  }
+  fs::create_directories(dir / "shards");
+  WriteFileAtomic(ManifestPath(dir.string(), shard, shards), DumpJson(ManifestJson(m)));
+}
+
+}  // namespace
+
+TEST_CASE("clearance statistics: min, type-7 p10 and median, mean") {
+  const ClearanceStats s = ComputeClearanceStats({5, 1, 4, 2, 3});
+  CHECK(s.count == 5);
+  CHECK(s.min == 1.0);
+  CHECK(s.p10 == Approx(1.4));  // x[0.4] between 1 and 2
+  CHECK(s.median == Approx(3.0));
+  CHECK(s.mean == Approx(3.0));
+  CHECK(ComputeClearanceStats({1, 2}).median == Approx(1.5));
+  CHECK(std::isnan(ComputeClearanceStats({}).mean));
+}
+
+TEST_CASE("a suite directory is rebuilt into CSVs, summary, histogram and report") {
+  const fs::path d = Scratch("single");
+  WriteShard(d, 0, 1, 2.0);
+  std::string png_error;
+  const int failed = RebuildReport({d.string()}, d.string(), &png_error);
+  CHECK(failed == 0);
+  // Nominal clearances in unit order: 2.0, 2.2, 2.4 minus 1.115; biasing 2.5, 3.0, 2.6 minus 1.115.
+  CHECK(Read(d / "clearance_nominal.csv") == "0.885000\n1.085000\n1.285000\n");
+  CHECK(Read(d / "clearance_biasing.csv") == "1.385000\n1.885000\n1.485000\n");
+  const auto j = nlohmann::json::parse(Read(d / "summary.json"));
+  CHECK(j["runs"] == 6);
+  CHECK(j["failed_runs"].empty());
+  CHECK(j["variants"]["nominal"]["clearance"]["passes"] == 3);
+  CHECK(j["variants"]["nominal"]["clearance"]["min"].get<double>() == Approx(0.885));
+  CHECK(j["variants"]["nominal"]["clearance"]["median"].get<double>() == Approx(1.085));
+  CHECK(j["variants"]["biasing"]["clearance"]["mean"].get<double>() == Approx((1.385 + 1.885 + 1.485) / 3));
+  CHECK(j["variants"]["biasing"]["clearance_by_class"]["cyclist"]["passes"] == 1);
+  CHECK(j["variants"]["biasing"]["clearance_by_class"]["cyclist"]["min"].get<double>() == Approx(1.885));
+  CHECK(j["variants"]["biasing"]["clearance_by_class"]["static"]["passes"] == 0);
+  CHECK(j["variants"]["biasing"]["clearance_by_class"]["static"]["min"].is_null());
+  CHECK(j["variants"]["biasing"]["solver"]["mean_iterations"].get<double>() == Approx(8.0));
+  CHECK(j["variants"]["nominal"]["solver"]["name"] == "nlopt-slsqp");
+  CHECK(Read(d / "summary.json").find("_ms") == std::string::npos);  // no wall clock
+  const auto t = nlohmann::json::parse(Read(d / "timing.json"));
+  CHECK(t["nominal"]["mean_ms"].get<double>() == Approx(2.0));
+  CHECK(t["biasing"]["max_ms"].get<double>() == Approx(2.0));
+  CHECK(t["biasing"]["samples"] == 360);
+  const std::string md = Read(d / "report.md");
+  CHECK(md.find("| nominal | all | 3 | 0.89 | 0.93 | 1.08 | 1.08 |") != std::string::npos);
+  CHECK(md.find("| nominal | pedestrian | 1 | 0.89 |") != std::string::npos);
+  CHECK(md.find("| nlopt-slsqp (biasing) | 2.00 ms | 2.00 ms | 2.00 ms | 0 | 8.0 |") != std::string::npos);
+  CHECK(md.find("[figure](runs/peds/nominal/figure.svg)") != std::string::npos);
+  CHECK(fs::exists(d / "histogram.svg"));
+  if (png_error.empty()) {
+    CHECK(Read(d / "histogram.png").substr(1, 3) == "PNG");
+    CHECK(md.find("![clearance histograms](histogram.png)") != std::string::npos);
+  } else {
+    WARN("no PNG: " << png_error);
+  }
+}
+
+TEST_CASE("shards in separate directories merge byte-identically to the single run") {
+  const fs::path single = Scratch("merge_single"), a = Scratch("merge_a"), b = Scratch("merge_b"),
+                 out = Scratch("merge_out");
+  WriteShard(single, 0, 1, 2.0);
+  WriteShard(a, 0, 2, 3.0);  // other wall-clock times: only timing differs
+  WriteShard(b, 1, 2, 5.0);
+  std::string e1, e2;
+  RebuildReport({single.string()}, single.string(), &e1);
+  RebuildReport({a.string(), b.string()}, out.string(), &e2);
+  for (const char* f : {"summary.json", "clearance_nominal.csv", "clearance_biasing.csv", "histogram.svg"}) {
+    CAPTURE(f);
+    CHECK(Read(single / f) == Read(out / f));
+  }
+  CHECK(Read(single / "timing.json") != Read(out / "timing.json"));
+  // A missing shard is refused, naming it; so is a shard given twice.
+  CHECK_THROWS_WITH(RebuildReport({a.string()}, out.string(), nullptr), Catch::Contains("shard 1 of 2"));
+  CHECK_THROWS_WITH(RebuildReport({a.string(), a.string(), b.string()}, out.string(), nullptr),
+                    Catch::Contains("appears twice"));
+  CHECK_THROWS_AS(RebuildReport({single.string(), a.string()}, out.string(), nullptr), InputError);
+}
+
+TEST_CASE("failed and unreadable runs are reported, the rest still counted") {
+  const fs::path d = Scratch("failed");
+  WriteShard(d, 0, 1, 2.0);
+  // Unit 1 biasing crashed; unit 2 nominal left a broken summary.json.
+  const std::string path = ManifestPath(d.string(), 0, 1);
+  auto m = ManifestFromJson(nlohmann::json::parse(Read(path)), path);
+  for (RunEntry& e : m.runs) {
+    if (e.unit == 1 && e.variant == Variant::kBiasing) {
+      e.ok = false;
+      e.error = "killed by signal 11 (SIGSEGV)";
+    }
+  }
+  WriteFileAtomic(path, DumpJson(ManifestJson(m)));
+  WriteFileAtomic((d / "runs/cars/nominal/summary.json").string(), "{\"steps\": ");
+  const int failed = RebuildReport({d.string()}, d.string(), nullptr);
+  CHECK(failed == 2);
+  const auto j = nlohmann::json::parse(Read(d / "summary.json"));
+  CHECK(j["failed_runs"].size() == 2);
+  CHECK(j["variants"]["nominal"]["clearance"]["passes"] == 2);
+  CHECK(j["variants"]["biasing"]["clearance"]["passes"] == 2);
+  const std::string md = Read(d / "report.md");
+  CHECK(md.find("- `bikes` (biasing): killed by signal 11") != std::string::npos);
+  CHECK(md.find("runs/cars/nominal/summary.json: not valid JSON") != std::string::npos);
+}
+
+TEST_CASE("manifests round-trip and bad ones are input errors naming the field") {
+  ShardManifest m;
+  m.suite = "s";
+  m.shard = 1;
+  m.shards = 3;
+  m.units = 4;
+  m.runs.push_back({2, "x", Variant::kBiasing, "runs/x/biasing", false, "boom", ""});
+  const ShardManifest back = ManifestFromJson(nlohmann::json::parse(DumpJson(ManifestJson(m))), "m.json");
+  CHECK(back.shard == 1);
+  REQUIRE(back.runs.size() == 1);
+  CHECK(back.runs[0].variant == Variant::kBiasing);
+  CHECK(back.runs[0].error == "boom");
+  auto j = nlohmann::json::parse(DumpJson(ManifestJson(m)));
+  j["runs"][0]["unit"] = 9;
+  CHECK_THROWS_WITH(ManifestFromJson(j, "m.json"), Catch::Contains("m.json: runs[0]: unit 9"));
+  j.erase("shards");
+  CHECK_THROWS_WITH(ManifestFromJson(j, "m.json"), Catch::Contains("missing 'shards'"));
+  CHECK(ManifestPath("d", 2, 4) == "d/shards/2_of_4.json");
+}
