@@ -66,7 +66,9 @@ struct PlannerOutput {
   std::vector<Stage> stages;
   double speed_command = 0.0;  ///< speed the ego should drive over the next step [m/s]
   std::string lane;            ///< route lane the ego is on now
-  double route_remaining = 0.0;  ///< distance left along the route [m]; ≤ 0 at the end
+  /// Distance from the ego's FRONT bumper (rear axle + EgoFootprint::front()) to the end of the
+  /// route along the path [m]; ≤ 0 once the front reaches the end (so the ego ends on the net).
+  double route_remaining = 0.0;
   double s = 0.0;                ///< the ego's arc length along the route path [m]
   std::vector<double> stage_s;   ///< N+1 arc lengths of the stages' reference points [m]
   std::vector<double> shift;     ///< N+1 lateral shifts of the reference from the centreline [m]

@@ -46,7 +46,7 @@ TEST_CASE("planner: on a free street the reference is the lane centreline, sampl
   CheckTubeOrdered(out);
   CHECK(out.lane == "AB_2");
   CHECK(out.s == Approx(5.0).margin(1e-9));
-  CHECK(out.route_remaining == Approx(195.0).margin(1e-6));
+  CHECK(out.route_remaining == Approx(195.0 - kEgo.front()).margin(1e-6));  // from the front bumper
   double v_prev = 0.0;
   for (int i = 0; i <= kHorizon.N; ++i) {
     const Stage& st = out.stages[i];
@@ -336,4 +336,35 @@ TEST_CASE("planner: bad input is an InputError naming the field") {
                       Catch::Contains("objects[0]") && Catch::Contains("prediction"));
   REQUIRE_THROWS_WITH(planner.Plan(At(5.0, 1.6, 0.0, -1.0)), Catch::Contains("speed"));
   REQUIRE_THROWS_WITH(planner.Plan(At(NAN, 1.6, 0.0, 1.0)), Catch::Contains("ego[0]"));
+}
+
+TEST_CASE("planner: closed loop through the L-junction to the route end") {
+  const bool lefthand = GENERATE(true, false);
+  const double turn = GENERATE(1.0, -1.0);
+  CAPTURE(lefthand, turn);
+  const RoadModel road = LJunction(lefthand, turn, 20.0);
+  Planner planner(road, {"AJ", "JB"}, PlannerSettings{}, kEgo, kHorizon);
+  ReferencePose pose{1.0, 0.0, 0.0, 0.0};
+  double v = 0.0, remaining = 1e9;
+  std::vector<std::string> lanes;
+  int steps = 0;
+  for (; steps < 2000; ++steps) {
+    const PlannerOutput out = planner.Plan(At(pose.x, pose.y, pose.theta, v));
+    CheckTubeOrdered(out);
+    if (lanes.empty() || lanes.back() != out.lane) lanes.push_back(out.lane);
+    REQUIRE(out.route_remaining < remaining);  // always progressing
+    remaining = out.route_remaining;
+    if (remaining <= 0.0) break;
+    for (const Stage& st : out.stages) REQUIRE(std::abs(st.ref.kappa) <= 0.2 + 1e-12);
+    // Perfect tracking: the next pose is stage 1; the reference moves by v·Ts without jumps.
+    const ReferencePose next = out.stages[1].ref;
+    REQUIRE(std::hypot(next.x - pose.x, next.y - pose.y) == Approx(out.speed_command * kHorizon.Ts).margin(0.01));
+    REQUIRE(std::abs(WrapAngle(next.theta - pose.theta)) < 0.2 * out.speed_command * kHorizon.Ts + 0.005);
+    pose = next;
+    v = out.speed_command;
+  }
+  CHECK(remaining <= 0.0);
+  CHECK(lanes == std::vector<std::string>{"AJ_2", ":J_0_0", "JB_2"});
+  CHECK(pose.theta == Approx(turn * 3.14159265358979 / 2).margin(1e-3));
+  CHECK(pose.x == Approx(70.0).margin(0.01));  // on JB's centreline
 }
