@@ -5,6 +5,7 @@ add_library(clearance_sim
   svg_figure.cpp
   histogram_figure.cpp
   report.cpp
+  suite.cpp
   scenario.cpp
   route_path.cpp
   planner.cpp
@@ -20,6 +21,8 @@ add_executable(clearance
   main.cpp
   solve_command.cpp
   run_command.cpp
+  suite_command.cpp
+  report_command.cpp
 )
 target_link_libraries(clearance PRIVATE clearance_sim clearance_controller CLI11::CLI11 fmt::fmt)
 set_target_properties(clearance PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

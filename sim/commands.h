@@ -13,5 +13,7 @@ using Runner = std::function<int()>;
 
 void AddSolveCommand(CLI::App& app, Runner* run);
 void AddRunCommand(CLI::App& app, Runner* run);
+void AddSuiteCommand(CLI::App& app, Runner* run);
+void AddReportCommand(CLI::App& app, Runner* run);
 
 }  // namespace clearance::cli

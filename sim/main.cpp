@@ -9,6 +9,8 @@ int main(int argc, char** argv) {
   clearance::cli::Runner run;
   clearance::cli::AddSolveCommand(app, &run);
   clearance::cli::AddRunCommand(app, &run);
+  clearance::cli::AddSuiteCommand(app, &run);
+  clearance::cli::AddReportCommand(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

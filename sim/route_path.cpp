@@ -38,8 +38,13 @@ bool Walk(const RoadModel& road, const std::string& id, const std::string& edge,
     return true;
   }
   c->internals.push_back(id);
-  for (const std::string& next : l->successors) {
-    if (Walk(road, next, edge, fallback, depth + 1, c)) return true;
+  // An internal lane's link may itself pass through a further internal lane (`via`, e.g. the
+  // second half of a left turn behind an internal junction): follow it before the target.
+  for (size_t j = 0; j < l->successors.size(); ++j) {
+    const std::string via = j < l->via.size() ? l->via[j] : std::string();
+    const bool ok = via.empty() ? Walk(road, l->successors[j], edge, fallback, depth + 1, c)
+                                : Walk(road, via, edge, l->successors[j], depth + 1, c);
+    if (ok) return true;
   }
   if (l->successors.empty() && !fallback.empty() && Walk(road, fallback, edge, "", depth + 1, c)) return true;
   c->internals.pop_back();

@@ -2,10 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 #include "input_error.h"
 #include "planner.h"
 #include "planner_fixtures.h"
+#include "scenario.h"
+#include "sumo_world.h"
 
 using namespace clearance;
 using namespace clearance::sim;
@@ -367,4 +372,83 @@ TEST_CASE("planner: closed loop through the L-junction to the route end") {
   CHECK(lanes == std::vector<std::string>{"AJ_2", ":J_0_0", "JB_2"});
   CHECK(pose.theta == Approx(turn * 3.14159265358979 / 2).margin(1e-3));
   CHECK(pose.x == Approx(70.0).margin(0.01));  // on JB's centreline
+}
+
+TEST_CASE("planner: a netgenerate grid through SUMO's road model, either traffic side", "[sumo]") {
+  const bool lefthand = GENERATE(true, false);
+  CAPTURE(lefthand);
+  // A real network: SUMO's own lane shapes, internal lanes, 1.0 m bike lanes (netgenerate's default).
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / (lefthand ? "clearance_planner_lht" : "clearance_planner_rht");
+  std::filesystem::create_directories(dir);
+  const std::string net = (dir / "grid.net.xml").string();
+  const std::string cmd = std::string("SUMO_HOME=/usr/share/sumo netgenerate --grid --grid.number 3 --grid.length 80 ") +
+                          (lefthand ? "--lefthand " : "") +
+                          "-L 1 -S 13.89 --sidewalks.guess --crossings.guess --bikelanes.guess --no-turnarounds "
+                          "--offset.disable-normalization --no-warnings -o " + net + " > /dev/null 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  const Scenario scenario = ParseScenario(
+      "version: 1\nmap: " + net + "\nduration: 60\nego:\n  route: [A0B0, B0B1, B1C1]\n  start_pos: 5\n"
+      "  start_speed: 5\n  target_speed: 8\n",
+      (dir / "inline.yaml").string());
+  SumoWorld world(scenario, 1, kEgo);
+  const RoadModel& road = world.road();
+  REQUIRE(road.lefthand == lefthand);
+  const double k = road.kerb_sign();
+  const PlannerSettings settings;
+  Planner planner(road, scenario.ego.route, settings, kEgo, kHorizon);
+
+  // The path: through the internal lanes of B0 (a left turn) and B1 (a right turn), curvature
+  // bounded and continuous, the kerb side a bike lane and the centre side the oncoming lane.
+  const RoutePath& path = planner.path();
+  int internal = 0;
+  for (const RoutePiece& p : path.pieces()) internal += p.internal ? 1 : 0;
+  CHECK(internal >= 2);
+  double max_dk = 0.0;
+  const auto& smp = path.samples();
+  for (size_t i = 0; i < smp.size(); ++i) {
+    REQUIRE(std::abs(smp[i].kappa) <= 0.2 + 1e-12);
+    if (i > 0) max_dk = std::max(max_dk, std::abs(smp[i].kappa - smp[i - 1].kappa));
+    if (smp[i].beyond_end || smp[i].junction_distance < 3.0) continue;
+    CAPTURE(i, smp[i].s);
+    CHECK((lefthand ? smp[i].left_beyond : smp[i].right_beyond) == Beyond::kBikeLane);
+    CHECK((lefthand ? smp[i].right_beyond : smp[i].left_beyond) == Beyond::kDrivable);
+    CHECK(std::abs(lefthand ? smp[i].left_far : smp[i].right_far) == Approx(1.6 + 1.0).margin(0.02));
+  }
+  CHECK(max_dk < 0.03);  // per 0.5 m sample, in SUMO's ~6 m-radius corners
+
+  // Closed loop with perfect tracking, the ego moved in SUMO: it stays on the network, the tube
+  // never reaches past the car lane's kerb-side edge, and the route is driven to its end.
+  State state = world.ego_start();
+  double v = world.ego_start_speed();
+  std::vector<std::string> lanes;
+  bool finished = false;
+  for (int step = 0; step < 1200 && !finished; ++step) {
+    PlannerInput in;
+    in.ego = state;
+    in.speed = v;
+    in.objects = world.Perceive(state, kHorizon);
+    const PlannerOutput out = planner.Plan(in);
+    CheckTubeOrdered(out);
+    if (lanes.empty() || lanes.back() != out.lane) lanes.push_back(out.lane);
+    if (out.route_remaining <= 0.0) {
+      finished = true;
+      break;
+    }
+    for (const Stage& st : out.stages) REQUIRE(KerbBound(st, k) <= 1.6 - kHw + 0.05);
+    // The reference's curvature changes no faster than the vehicle's input bound |u| ≤ 0.3 1/(m·s).
+    for (int i = 0; i < kHorizon.N; ++i) {
+      REQUIRE(std::abs(out.stages[i + 1].ref.kappa - out.stages[i].ref.kappa) / kHorizon.Ts <= 0.3);
+    }
+    const ReferencePose& next = out.stages[1].ref;
+    state << next.x, next.y, next.theta, next.kappa, next.kappa;
+    v = out.speed_command;
+    world.CommandEgo(state, v);
+    world.Step();
+    REQUIRE_FALSE(world.EgoLane().empty());
+  }
+  CHECK(finished);
+  CHECK(lanes.size() >= 5);  // A0B0, B0's internal lane(s), B0B1, B1's, B1C1
+  CHECK(lanes.front() == "A0B0_2");
+  CHECK(lanes.back() == "B1C1_2");
 }
