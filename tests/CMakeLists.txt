@@ -12,6 +12,8 @@ add_executable(controller_tests
   test_tube_builder.cpp
   test_problem_json.cpp
   test_receding_horizon_controller.cpp
+  test_sqp_solver.cpp
+  test_ipopt_solver.cpp
 )
 target_link_libraries(controller_tests PRIVATE clearance_controller Catch2::Catch2 fmt::fmt)
 target_compile_definitions(controller_tests PRIVATE CLEARANCE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -12,32 +12,46 @@ namespace {
 
 using Mv = Eigen::Matrix<double, kQpInputSize, kQpInputSize>;
 
-// Inverse of a symmetric positive-definite matrix by Cholesky, H = LLᵀ, H⁻¹ = L⁻ᵀL⁻¹; written
-// out for the fixed size (Eigen's general triangular solves are slow at this size).
-bool InvertSpd(const Mv& H, Mv* inverse) {
-  Mv L = Mv::Zero();
+// Cholesky factor H = LLᵀ of a symmetric positive-definite 3 × 3 matrix, written out for the
+// fixed size; false if H is not (numerically) positive definite.
+bool Cholesky(const Mv& H, Mv* L) {
+  L->setZero();
   for (int j = 0; j < kQpInputSize; ++j) {
     double d = H(j, j);
-    for (int p = 0; p < j; ++p) d -= L(j, p) * L(j, p);
+    for (int p = 0; p < j; ++p) d -= (*L)(j, p) * (*L)(j, p);
     if (!(d > 0.0)) return false;
-    L(j, j) = std::sqrt(d);
+    (*L)(j, j) = std::sqrt(d);
     for (int i = j + 1; i < kQpInputSize; ++i) {
       double v = H(i, j);
-      for (int p = 0; p < j; ++p) v -= L(i, p) * L(j, p);
-      L(i, j) = v / L(j, j);
+      for (int p = 0; p < j; ++p) v -= (*L)(i, p) * (*L)(j, p);
+      (*L)(i, j) = v / (*L)(j, j);
     }
   }
-  Mv Li = Mv::Zero();  // L⁻¹, lower triangular
-  for (int j = 0; j < kQpInputSize; ++j) {
-    Li(j, j) = 1.0 / L(j, j);
-    for (int i = j + 1; i < kQpInputSize; ++i) {
-      double v = 0.0;
-      for (int p = j; p < i; ++p) v -= L(i, p) * Li(p, j);
-      Li(i, j) = v / L(i, i);
-    }
-  }
-  *inverse = Li.transpose().lazyProduct(Li);
   return true;
+}
+
+// X ← L⁻¹X (forward substitution), column by column.
+template <typename M>
+void ForwardSubstitute(const Mv& L, M* X) {
+  for (int c = 0; c < X->cols(); ++c) {
+    for (int i = 0; i < kQpInputSize; ++i) {
+      double v = (*X)(i, c);
+      for (int p = 0; p < i; ++p) v -= L(i, p) * (*X)(p, c);
+      (*X)(i, c) = v / L(i, i);
+    }
+  }
+}
+
+// X ← L⁻ᵀX (back substitution).
+template <typename M>
+void BackSubstitute(const Mv& L, M* X) {
+  for (int c = 0; c < X->cols(); ++c) {
+    for (int i = kQpInputSize - 1; i >= 0; --i) {
+      double v = (*X)(i, c);
+      for (int p = i + 1; p < kQpInputSize; ++p) v -= L(p, i) * (*X)(p, c);
+      (*X)(i, c) = v / L(i, i);
+    }
+  }
 }
 
 }  // namespace
@@ -55,6 +69,9 @@ void RiccatiQpOptions::Validate() const {
   }
   if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
     throw InputError(fmt::format("qp.tolerance: must be finite and > 0, got {}", tolerance));
+  }
+  if (!(dual_tolerance > 0.0) || !std::isfinite(dual_tolerance)) {
+    throw InputError(fmt::format("qp.dual_tolerance: must be finite and > 0, got {}", dual_tolerance));
   }
 }
 
@@ -77,12 +94,15 @@ double RiccatiQp::Objective() const {
 }
 
 // Unused rows (r ≥ rows) carry C = 0, b = 1, t = 1, λ = 0 and mask 0, so every fixed-size
-// expression below leaves them untouched.
+// expression below leaves them untouched. The dynamics multipliers follow from stationarity in
+// x_k, π_{k−1} = (Hw + g + Cᵀλ)_x,k + A_kᵀπ_k, backward from k = N (computed from the
+// unreduced quantities, which stay well scaled as t → 0); the dual residual is then the
+// stationarity in v_k, (Hw + g + Cᵀλ)_v,k + B_kᵀπ_k.
 void RiccatiQp::Residuals(double* rd_norm, double* rp_norm, double* mu) {
   *rd_norm = 0.0;
   *rp_norm = 0.0;
   double tl = 0.0;
-  for (int k = 0; k <= N_; ++k) {
+  for (int k = N_; k >= 0; --k) {
     const QpStage& s = stages_[k];
     Work& z = work_[k];
     z.hwg.noalias() = s.H.lazyProduct(z.w);
@@ -93,11 +113,8 @@ void RiccatiQp::Residuals(double* rd_norm, double* rp_norm, double* mu) {
       z.rd.head<kQpStateSize>().noalias() += s.A.transpose() * z.pi;
       z.rd.tail<kQpInputSize>().noalias() += s.B.transpose() * z.pi;
     }
-    if (k > 0) {
-      z.rd.head<kQpStateSize>() -= work_[k - 1].pi;
-    } else {
-      z.rd.head<kQpStateSize>().setZero();  // x_0 is fixed
-    }
+    if (k > 0) work_[k - 1].pi = z.rd.head<kQpStateSize>();
+    z.rd.head<kQpStateSize>().setZero();
     *rd_norm = std::max(*rd_norm, z.rd.cwiseAbs().maxCoeff());
     z.rp.noalias() = s.C.lazyProduct(z.w);
     z.rp += z.t - s.b;
@@ -134,13 +151,21 @@ bool RiccatiQp::Factor() {
       Hvx.noalias() += s.B.transpose() * PA;
       Hxx.noalias() += s.A.transpose() * PA;
     }
-    if (!InvertSpd(Hvv, &z.Hvv_inv)) {
-      Hvv.diagonal().array() += 1e-9 * (1.0 + Hvv.diagonal().cwiseAbs().maxCoeff());
-      if (!InvertSpd(Hvv, &z.Hvv_inv)) return false;
+    // Rounding (barrier curvatures λ/t ≫ 1 late in the iteration) can leave H_vv slightly
+    // indefinite: regularize by a growing multiple of its largest diagonal entry.
+    const double scale = 1.0 + Hvv.diagonal().cwiseAbs().maxCoeff();
+    for (double delta = 1e-12; !Cholesky(Hvv, &z.L); delta *= 100.0) {
+      if (delta > 1e-2 || !std::isfinite(scale)) return false;
+      Hvv.diagonal().array() += delta * scale;
     }
-    z.K.noalias() = -z.Hvv_inv.lazyProduct(Hvx);
+    // M = L⁻¹H_vx, K = −L⁻ᵀM, P = H_xx − MᵀM: the Schur complement as a difference with a Gram
+    // matrix, which keeps P symmetric and accurate when H_vv is badly conditioned.
+    Mvx M = Hvx;
+    ForwardSubstitute(z.L, &M);
+    z.K = -M;
+    BackSubstitute(z.L, &z.K);
     z.P = Hxx;
-    z.P.noalias() += Hvx.transpose() * z.K;
+    z.P.noalias() -= M.transpose() * M;
     z.P = 0.5 * (z.P + z.P.transpose()).eval();
   }
   return true;
@@ -158,7 +183,9 @@ void RiccatiQp::SolveLq() {
       hv.noalias() += s.B.transpose() * work_[k + 1].p;
       hx.noalias() += s.A.transpose() * work_[k + 1].p;
     }
-    z.kff.noalias() = -z.Hvv_inv * hv;
+    z.kff = -hv;
+    ForwardSubstitute(z.L, &z.kff);
+    BackSubstitute(z.L, &z.kff);
     z.p = hx;
     z.p.noalias() += z.K.transpose() * hv;
   }
@@ -172,8 +199,6 @@ void RiccatiQp::SolveLq() {
     if (k < N_) {
       Eigen::Matrix<double, kQpStateSize, 1> next = s.A * x;
       next.noalias() += s.B * z.dw.tail<kQpInputSize>();
-      z.pi_new.noalias() = work_[k + 1].P * next;
-      z.pi_new += work_[k + 1].p;
       x = next;
     }
   }
@@ -229,7 +254,6 @@ QpStatus RiccatiQp::Solve() {
     QpStage& s = stages_[k];
     g_scale = std::max(g_scale, s.g.cwiseAbs().maxCoeff());
     z.w.setZero();
-    z.pi.setZero();
     z.dt_aff.setZero();
     z.dlambda_aff.setZero();
     for (int r = 0; r < kQpMaxRows; ++r) {
@@ -254,10 +278,10 @@ QpStatus RiccatiQp::Solve() {
     double rd = 0.0, rp = 0.0, tl = 0.0;
     Residuals(&rd, &rp, &tl);
     const double mu = m > 0 ? tl / m : 0.0;
-    if (rd <= tol * g_scale && rp <= tol && mu <= tol) return QpStatus::kSolved;
+    if (rd <= options_.dual_tolerance * g_scale && rp <= tol && mu <= tol) return QpStatus::kSolved;
     if (it >= options_.max_iterations) return QpStatus::kMaxIterations;
     ++iterations_;
-    if (!Factor()) return QpStatus::kFailed;
+    if (!Factor()) return it == 0 ? QpStatus::kFailed : QpStatus::kMaxIterations;
 
     // Predictor (affine scaling, σ = 0), then Mehrotra's centring σ = (μ_aff/μ)³.
     Direction(0.0, true);
@@ -272,11 +296,10 @@ QpStatus RiccatiQp::Solve() {
 
     // Corrector with the centring term and the second-order term Δt_aff ∘ Δλ_aff.
     Direction(sigma * mu, false);
-    const double alpha = StepLength(false, std::max(0.95, 1.0 - mu));
+    const double alpha = StepLength(false, std::clamp(1.0 - mu, 0.95, 0.9999));
     for (int k = 0; k <= N_; ++k) {
       Work& z = work_[k];
       z.w += alpha * z.dw;
-      if (k < N_) z.pi += alpha * (z.pi_new - z.pi);
       z.t += alpha * z.dt;
       z.lambda += alpha * z.dlambda;
     }

@@ -18,7 +18,7 @@
 //   P_N = H̃_xx − H̃_xvH̃_vv⁻¹H̃_vx,   H_vv = H̃_vv + BᵀP′B,  H_vx = H̃_vx + BᵀP′A,
 //   K_k = −H_vv⁻¹H_vx,   P_k = H̃_xx + AᵀP′A + H_vxᵀK_k,
 // backward, then the forward rollout v_k = K_k x_k + k_k, x_{k+1} = A x_k + B v_k. The dynamics
-// multipliers are π_k = P_{k+1} x_{k+1} + p_{k+1}.
+// multipliers π_k follow from stationarity in x_{k+1}, backward from k = N − 1.
 
 #include <vector>
 
@@ -49,9 +49,10 @@ struct QpStage {
 
 struct RiccatiQpOptions {
   int max_iterations = 60;
-  /// Stop when the complementarity μ, the primal residual and the scaled dual residual are
-  /// all below this.
+  /// Stop when the complementarity μ and the primal residual are below `tolerance` and the
+  /// dual residual is below dual_tolerance·max(1, ‖g‖∞).
   double tolerance = 1e-10;
+  double dual_tolerance = 1e-8;
   void Validate() const;
 };
 
@@ -69,6 +70,8 @@ class RiccatiQp {
   const QpStage& stage(int k) const { return stages_[k]; }
 
   /// Solves the QP in the stages; the solution is in w(), lambda(), pi().
+  /// kMaxIterations (iteration budget, or the Newton system lost definiteness near the end)
+  /// leaves the last interior iterate, which is strictly feasible for the inequalities.
   QpStatus Solve();
 
   const QpStage::StageVector& w(int k) const { return work_[k].w; }
@@ -85,13 +88,13 @@ class RiccatiQp {
   struct Work {
     QpStage::StageVector w, dw, rd, gt, hwg;  // iterate, step, dual residual, LQ gradient, Hw + g
     RowVector t, lambda, dt, dlambda, rp, dt_aff, dlambda_aff, mask;  // mask: 1 on used rows
-    Eigen::Matrix<double, kQpStateSize, 1> pi, pi_new, p;
+    Eigen::Matrix<double, kQpStateSize, 1> pi, p;
     Eigen::Matrix<double, kQpStateSize, kQpStateSize> P;
     Eigen::Matrix<double, kQpInputSize, kQpStateSize> K;
     Eigen::Matrix<double, kQpInputSize, 1> kff;
     int nnz[kQpMaxRows];                    // non-zeros of each row of C ...
     int nz[kQpMaxRows][kQpStageSize];       // ... and their columns
-    Eigen::Matrix<double, kQpInputSize, kQpInputSize> Hvv_inv;  // (H̃_vv + BᵀP′B)⁻¹ by Cholesky
+    Eigen::Matrix<double, kQpInputSize, kQpInputSize> L;  // Cholesky factor of H̃_vv + BᵀP′B
   };
 
   void Residuals(double* rd_norm, double* rp_norm, double* mu);
