@@ -299,7 +299,9 @@ struct SumoWorld::Impl {
     return p;
   }
 
-  // Parking areas with one explicit space per parked car, the cars and their types.
+  // Parking areas with one explicit space per parked car, the cars and their types. A parked
+  // car's navigation angle comes out as 180° minus its space's `angle` (SUMO 1.15, checked on
+  // east-, west- and northbound lanes of both traffic sides), its position as the space's x, y.
   void WriteParkedCars(const fs::path& path) const {
     std::ofstream out(path);
     out << "<additional>\n";
@@ -323,7 +325,7 @@ struct SumoWorld::Impl {
       out << fmt::format("  <parkingArea id=\"park_{0}\" lane=\"{1}\" startPos=\"{2}\" endPos=\"{3}\" roadsideCapacity=\"0\">\n",
                          a.id, park_lane, p - 0.5, p + 0.5);
       out << fmt::format("    <space x=\"{:.6f}\" y=\"{:.6f}\" angle=\"{:.6f}\" length=\"{}\" width=\"{}\"/>\n",
-                         front.x(), front.y(), SumoAngleFromHeading(heading), L, W);
+                         front.x(), front.y(), std::fmod(540.0 - SumoAngleFromHeading(heading), 360.0), L, W);
       out << "  </parkingArea>\n";
       out << fmt::format("  <vehicle id=\"{0}\" type=\"type_{0}\" depart=\"0\" departLane=\"{1}\" departPos=\"{2}\">\n",
                          a.id, LaneIndexFromId(park_lane), p + 0.5);

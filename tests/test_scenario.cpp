@@ -1,0 +1,179 @@
+// Scenario loading (sim/scenario.h): defaults, strictness, messages naming file and key path,
+// the resolved-configuration round trip, and the committed scenario files.
+
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "input_error.h"
+#include "scenario.h"
+
+using namespace clearance;
+using namespace clearance::sim;
+
+namespace {
+
+const std::string kScenarios = CLEARANCE_SOURCE_DIR "/scenarios";
+const std::string kSource = kScenarios + "/inline_test.yaml";
+
+const char* kMinimal = R"(
+version: 1
+map: ../maps/street.net.xml
+ego: {route: [WM, ME]}
+)";
+
+std::string Message(const std::string& yaml) {
+  try {
+    ParseScenario(yaml, kSource);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST_CASE("scenario: a minimal file gets every default") {
+  const Scenario s = ParseScenario(kMinimal, kSource);
+  CHECK(s.name == "inline_test");
+  CHECK(s.version == 1);
+  CHECK(s.map == CLEARANCE_SOURCE_DIR "/maps/street.net.xml");
+  CHECK(s.duration == 30.0);
+  CHECK(s.seed == 1u);
+  CHECK(s.ego.route == std::vector<std::string>{"WM", "ME"});
+  CHECK(s.ego.start_pos == EgoConfig{}.start_pos);
+  CHECK(s.ego.target_speed == EgoConfig{}.target_speed);
+  CHECK(s.planner.target_speed == s.ego.target_speed);
+  CHECK(s.planner.object_margin == PlannerSettings{}.object_margin);
+  CHECK(s.controller.solver == "nlopt");
+  CHECK_FALSE(s.controller.biasing.enabled);
+  CHECK(s.controller.weights.q_lat == Weights{}.q_lat);
+  CHECK(s.controller.safety.For(ObjectClass::kPedestrian).b == SafetySettings{}.For(ObjectClass::kPedestrian).b);
+  CHECK(s.agents.empty());
+}
+
+TEST_CASE("scenario: every field of a full file is read") {
+  const Scenario s = ParseScenario(R"(
+version: 1
+name: full
+map: ../maps/grid.net.xml
+duration: 12.5
+seed: 7
+ego: {route: [A0B0], start_pos: 3, start_offset: -0.2, start_speed: 4, target_speed: 6}
+planner: {object_margin: 0.4, allow_bike_lane: true, path: {spacing: 0.25}}
+controller:
+  solver: nlopt
+  max_iterations: 50
+  biasing: {enabled: true, alpha: 7, s_target: 2}
+  weights: {q_lat: 2, slack_quadratic: 100}
+  vehicle: {tau: 0.3, kappa_max: 0.25}
+  safety: {cyclist: {a: 4, b: 1.5}, longitudinal: {a: 0.6, b: 6}}
+agents:
+  - {id: p, type: standing_pedestrian, at: {lane: A0B0_1, pos: 50, offset: -0.3}, width: 0.7}
+  - {id: c, type: parked_car, at: {lane: A0B0_1, pos: 80}, heading_offset_deg: 5}
+  - {id: w, type: walking_pedestrian, route: [A0B0], depart: 2, depart_pos: 5, arrival_pos: 60, speed: 1.1}
+  - {id: b, type: cyclist, route: [A0B0, B0C0], depart_pos: 10, speed: 4}
+  - {id: k, type: car, route: [B0A0], depart: 1, speed: 9, length: 4}
+)",
+                                   kSource);
+  CHECK(s.name == "full");
+  CHECK(s.duration == 12.5);
+  CHECK(s.seed == 7u);
+  CHECK(s.ego.start_offset == -0.2);
+  CHECK(s.planner.target_speed == 6.0);
+  CHECK(s.planner.object_margin == 0.4);
+  CHECK(s.planner.allow_bike_lane);
+  CHECK(s.planner.path.spacing == 0.25);
+  CHECK(s.controller.max_iterations == 50);
+  CHECK(s.controller.biasing.enabled);
+  CHECK(s.controller.biasing.alpha == 7.0);
+  CHECK(s.controller.biasing.s_target == 2.0);
+  CHECK(s.controller.weights.q_lat == 2.0);
+  CHECK(s.controller.weights.slack_quadratic == 100.0);
+  CHECK(s.controller.vehicle.tau == 0.3);
+  CHECK(s.controller.safety.For(ObjectClass::kCyclist).a == 4.0);
+  CHECK(s.controller.safety.longitudinal.b == 6.0);
+  REQUIRE(s.agents.size() == 5);
+  CHECK(s.agents[0].kind == AgentKind::kStandingPedestrian);
+  CHECK(s.agents[0].at.offset == -0.3);
+  CHECK(s.agents[0].width == 0.7);
+  CHECK(s.agents[1].kind == AgentKind::kParkedCar);
+  CHECK(s.agents[1].heading_offset_deg == 5.0);
+  CHECK(s.agents[2].arrival_pos == 60.0);
+  CHECK(s.agents[3].route == std::vector<std::string>{"A0B0", "B0C0"});
+  CHECK(s.agents[4].length == 4.0);
+}
+
+TEST_CASE("scenario: the resolved YAML reads back to the same scenario") {
+  const Scenario s = LoadScenarioFile(kScenarios + "/grid_traffic.yaml");
+  const std::string yaml = ScenarioToYaml(s);
+  const Scenario back = ParseScenario(yaml, kScenarios + "/resolved.yaml");
+  CHECK(ScenarioToYaml(back) == yaml);
+  CHECK(back.agents.size() == s.agents.size());
+  CHECK(back.controller.biasing.enabled == s.controller.biasing.enabled);
+  CHECK(back.map == s.map);
+  // Defaults are written out, not left implicit.
+  CHECK(yaml.find("slack_quadratic") != std::string::npos);
+  CHECK(yaml.find("junction_taper") != std::string::npos);
+}
+
+TEST_CASE("scenario: every committed scenario loads") {
+  for (const char* name : {"two_pedestrians", "two_pedestrians_righthand", "parked_cars", "cyclist",
+                           "crossing_pedestrian", "grid_traffic"}) {
+    CAPTURE(name);
+    const Scenario s = LoadScenarioFile(kScenarios + "/" + name + ".yaml");
+    CHECK(s.name == name);
+    CHECK_FALSE(s.agents.empty());
+    CHECK(s.duration <= 40.0);  // keeps the closed-loop suite short
+  }
+}
+
+TEST_CASE("scenario: bad input names the file, the key path and the problem") {
+  const std::string base = "version: 1\nmap: ../maps/street.net.xml\nego: {route: [WM]}\n";
+  struct Case {
+    std::string yaml, expect;
+  };
+  const Case cases[] = {
+      {base + "bogus: 1\n", "bogus: unknown key"},
+      {base + "controller: {weights: {q_latt: 1}}\n", "controller.weights.q_latt: unknown key"},
+      {base + "planner: {path: {spacingg: 1}}\n", "planner.path.spacingg: unknown key"},
+      {base + "agents: [{id: a, type: standing_pedestrian, at: {lane: WM_1, pos: 1}, route: [WM]}]\n",
+       "agents[0].route: unknown key"},
+      {base + "agents: [{id: a, type: car, route: [WM], at: {lane: WM_1, pos: 1}}]\n", "agents[0].at: unknown key"},
+      {base + "agents: [{id: a, type: standing_pedestrian, at: {lane: WM_1}}]\n",
+       "agents[0].at.pos: required key is missing"},
+      {base + "agents: [{id: a, type: car}]\n", "agents[0].route: required key is missing"},
+      {base + "agents: [{id: a, type: tractor, route: [WM]}]\n", "agents[0].type: unknown agent type 'tractor'"},
+      {base + "agents: [{id: a, type: car, route: [WM]}, {id: a, type: car, route: [WM]}]\n",
+       "agents[1].id: duplicate agent id 'a'"},
+      {base + "agents: [{id: ego, type: car, route: [WM]}]\n", "agents[0].id: 'ego' is reserved"},
+      {base + "agents: [{id: a, type: car, route: [WM], speed: -1}]\n", "agents[0].speed: must be >= 0"},
+      {base + "duration: abc\n", "duration: expected a number, got 'abc'"},
+      {base + "duration: -1\n", "duration: must be > 0"},
+      {base + "seed: [1]\n", "seed: expected a scalar"},
+      {base + "controller: {biasing: {enabled: maybe}}\n", "controller.biasing.enabled: expected true or false"},
+      {base + "controller: {biasing: {alpha: -1}}\n", "controller.biasing.alpha"},
+      {base + "controller: {safety: {pedestrian: {a: -3}}}\n", "controller.safety.pedestrian.a"},
+      {base + "controller: {solver: magic}\n", "controller.solver: unknown solver 'magic'"},
+      {base + "planner: {object_margin: -0.1}\n", "planner.object_margin"},
+      {"version: 1\nego: {route: [WM]}\n", "map: required key is missing"},
+      {"version: 1\nmap: ../maps/street.net.xml\n", "ego: required key is missing"},
+      {"version: 2\nmap: ../maps/street.net.xml\nego: {route: [WM]}\n", "version: unsupported format version 2"},
+      {"version: 1\nmap: ../maps/nowhere.net.xml\nego: {route: [WM]}\n", "map: no such file"},
+      {"version: 1\nmap: ../maps/street.net.xml\nego: {route: []}\n", "ego.route: must name at least one edge"},
+      {"version: 1\nmap: ../maps/street.net.xml\nego: {route: [WM], target_speed: 0}\n", "ego.target_speed: must be > 0"},
+      {"[1, 2", "not valid YAML"},
+      {"- a\n- b\n", "expected a mapping"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.yaml);
+    const std::string message = Message(c.yaml);
+    CHECK_THAT(message, Catch::Contains(kSource));
+    CHECK_THAT(message, Catch::Contains(c.expect));
+  }
+}
+
+TEST_CASE("scenario: a missing file is an input error naming it") {
+  CHECK_THROWS_WITH(LoadScenarioFile(kScenarios + "/no_such.yaml"),
+                    Catch::Contains("no_such.yaml") && Catch::Contains("cannot open"));
+}

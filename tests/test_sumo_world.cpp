@@ -1,0 +1,254 @@
+// The SUMO world adapter (sim/sumo_world.h) against real SUMO: road model, exact placement of
+// standing pedestrians and parked cars, footprint conversion (front bumper → centre, navigation
+// angle → heading) cross-checked with libsumo, ego pose round trip, prediction, collisions,
+// and the errors for bad scenarios. One SUMO at a time: every test builds and drops its world.
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <catch2/catch.hpp>
+#include <libsumo/libsumo.h>
+
+#include "input_error.h"
+#include "scenario.h"
+#include "sumo_world.h"
+
+using namespace clearance;
+using namespace clearance::sim;
+using Catch::Detail::Approx;
+
+namespace {
+
+const std::string kDir = CLEARANCE_SOURCE_DIR "/scenarios";
+constexpr double kPi = 3.14159265358979323846;
+
+Scenario Street(const std::string& agents, const std::string& map = "street") {
+  return ParseScenario("version: 1\nmap: ../maps/" + map + ".net.xml\nduration: 5\n"
+                       "ego: {route: [WM, ME], start_pos: 20, start_speed: 5}\n" + agents,
+                       kDir + "/test_world.yaml");
+}
+
+const TrackedObject* Find(const std::vector<TrackedObject>& objects, const std::string& id) {
+  for (const TrackedObject& o : objects) {
+    if (o.id == id) return &o;
+  }
+  return nullptr;
+}
+
+std::string Error(const Scenario& s) {
+  try {
+    SumoWorld world(s, 1, EgoFootprint{});
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST_CASE("sumo_world: the road model of the left-hand street") {
+  SumoWorld world(Street(""), 1, EgoFootprint{});
+  const RoadModel& road = world.road();
+  CHECK(road.lefthand);
+  REQUIRE(road.lanes.count("WM_0"));
+  REQUIRE(road.lanes.count("WM_1"));
+  REQUIRE(road.lanes.count("WM_2"));
+  CHECK(road.lanes.at("WM_0").sidewalk);
+  CHECK_FALSE(road.lanes.at("WM_0").allows_cars);
+  CHECK(road.lanes.at("WM_1").bike_lane);
+  CHECK_FALSE(road.lanes.at("WM_1").allows_cars);
+  const LaneGeometry& car = road.lanes.at("WM_2");
+  CHECK(car.allows_cars);
+  CHECK_FALSE(car.sidewalk);
+  CHECK_FALSE(car.bike_lane);
+  CHECK_FALSE(car.internal);
+  CHECK(car.edge == "WM");
+  CHECK(car.index == 2);
+  CHECK(car.width == Approx(3.5));
+  CHECK(car.speed_limit == Approx(13.89));
+  REQUIRE(car.shape.size() == 2);
+  CHECK(car.shape.front().x() == Approx(0.0).margin(1e-9));
+  CHECK(car.shape.front().y() == Approx(1.75));
+  CHECK(car.shape.back().x() == Approx(198.0));
+  // The car lane continues through the zebra's internal lane onto ME.
+  REQUIRE(car.successors.size() == 1);
+  CHECK(car.successors[0] == "ME_2");
+  CHECK(car.via[0] == ":M_2_1");
+  REQUIRE(road.lanes.count(":M_2_1"));
+  CHECK(road.lanes.at(":M_2_1").internal);
+  CHECK(road.edge_lanes.at("WM") == std::vector<std::string>{"WM_0", "WM_1", "WM_2"});
+  REQUIRE(road.junctions.count("M"));
+  CHECK(road.junctions.at("M").size() >= 4);
+  CHECK(road.kerb_sign() == 1.0);
+}
+
+TEST_CASE("sumo_world: the right-hand street puts the kerb on the right") {
+  SumoWorld world(Street("", "street_righthand"), 1, EgoFootprint{});
+  CHECK_FALSE(world.road().lefthand);
+  CHECK(world.road().lanes.at("WM_2").shape.front().y() == Approx(-1.75));
+  CHECK(world.road().lanes.at("WM_0").shape.front().y() == Approx(-6.0));
+  // The ego starts on its car lane, rear axle at start_pos, heading east.
+  CHECK(world.ego_start()(kX) == Approx(20.0));
+  CHECK(world.ego_start()(kY) == Approx(-1.75));
+}
+
+TEST_CASE("sumo_world: standing pedestrians and parked cars sit exactly where the scenario says") {
+  SumoWorld world(Street(R"(agents:
+  - {id: ped, type: standing_pedestrian, at: {lane: WM_1, pos: 100, offset: -0.35}}
+  - {id: mid, type: standing_pedestrian, at: {lane: MW_2, pos: 68, offset: -1.35}}
+  - {id: parked, type: parked_car, at: {lane: WM_1, pos: 60, offset: 0.1}, heading_offset_deg: 10}
+)"),
+                  1, EgoFootprint{});
+  const Horizon h{60, 0.05};
+  for (int i = 0; i < 40; ++i) world.Step();  // the ego drives itself; the agents must stay put
+  State probe = world.ego_start();
+  probe(kX) = 90.0;
+  const std::vector<TrackedObject> objects = world.Perceive(probe, h);
+
+  const TrackedObject* ped = Find(objects, "ped");
+  REQUIRE(ped);
+  CHECK(ped->object_class == ObjectClass::kPedestrian);
+  CHECK(ped->is_static);
+  CHECK(ped->box.x == Approx(100.0).margin(1e-6));
+  CHECK(ped->box.y == Approx(3.9).margin(1e-6));
+  CHECK(ped->box.length == Approx(0.5));
+  CHECK(ped->box.width == Approx(0.6));
+  CHECK(ped->velocity.norm() == 0.0);
+  REQUIRE(ped->prediction.size() == 61);
+  CHECK(ped->prediction[60].x == ped->box.x);
+
+  const TrackedObject* mid = Find(objects, "mid");
+  REQUIRE(mid);
+  CHECK(mid->box.x == Approx(130.0).margin(1e-6));
+  CHECK(mid->box.y == Approx(-0.4).margin(1e-6));
+
+  const TrackedObject* car = Find(objects, "parked");
+  REQUIRE(car);
+  CHECK(car->object_class == ObjectClass::kStatic);
+  CHECK(car->is_static);
+  CHECK(car->lane.empty());
+  CHECK(car->box.x == Approx(60.0).margin(1e-4));
+  CHECK(car->box.y == Approx(4.35).margin(1e-4));
+  CHECK(car->box.heading == Approx(10.0 * kPi / 180.0).margin(1e-6));
+  CHECK(car->box.length == Approx(4.5));
+  CHECK(car->box.width == Approx(1.8));
+}
+
+TEST_CASE("sumo_world: moving vehicles: centre from the front bumper, heading, velocity, prediction") {
+  SumoWorld world(Street(R"(agents:
+  - {id: oncoming, type: car, route: [EM, MW], depart_pos: 150, speed: 10}
+  - {id: bike, type: cyclist, route: [WM, ME], depart_pos: 120, speed: 4}
+)"),
+                  1, EgoFootprint{});
+  for (int i = 0; i < 60; ++i) world.Step();
+  const Horizon h{60, 0.05};
+  State probe = world.ego_start();
+  probe(kX) = 150.0;
+  probe(kY) = 10.0;
+  const std::vector<TrackedObject> objects = world.Perceive(probe, h);
+
+  const TrackedObject* car = Find(objects, "oncoming");
+  REQUIRE(car);
+  CHECK(car->object_class == ObjectClass::kCar);
+  CHECK_FALSE(car->is_static);
+  CHECK(car->lane.rfind("EM_", 0) == 0);
+  const libsumo::TraCIPosition front = libsumo::Vehicle::getPosition("oncoming");
+  const double angle = libsumo::Vehicle::getAngle("oncoming");
+  CHECK(std::cos(car->box.heading) == Approx(std::cos(HeadingFromSumoAngle(angle))).margin(1e-12));
+  CHECK(car->box.x + 0.5 * car->box.length * std::cos(car->box.heading) == Approx(front.x).margin(1e-9));
+  CHECK(car->box.y + 0.5 * car->box.length * std::sin(car->box.heading) == Approx(front.y).margin(1e-9));
+  const double v = libsumo::Vehicle::getSpeed("oncoming");
+  CHECK(v > 1.0);
+  CHECK(car->velocity.norm() == Approx(v).margin(1e-9));
+  REQUIRE(car->prediction.size() == 61);
+  CHECK(car->prediction[40].x == Approx(car->box.x + car->velocity.x() * 40 * 0.05).margin(1e-9));
+  CHECK(car->prediction[40].y == Approx(car->box.y + car->velocity.y() * 40 * 0.05).margin(1e-9));
+
+  const TrackedObject* bike = Find(objects, "bike");
+  REQUIRE(bike);
+  CHECK(bike->object_class == ObjectClass::kCyclist);
+  CHECK(bike->lane == "WM_1");                  // on the bike lane
+  CHECK(bike->box.y == Approx(4.25).margin(0.3));
+  CHECK(bike->velocity.x() > 0.5);              // riding east
+}
+
+TEST_CASE("sumo_world: the ego is placed exactly where commanded, as a front bumper in SUMO") {
+  SumoWorld world(Street(""), 1, EgoFootprint{});
+  const EgoFootprint ego;
+  State s = world.ego_start();
+  CHECK(world.EgoLane() == "WM_2");
+  CHECK(world.time() == Approx(0.0).margin(1e-12));
+  s(kX) += 0.4;
+  s(kY) -= 0.3;  // off-centre: keepRoute=2 must keep it
+  s(kTheta) = 0.05;
+  world.CommandEgo(s, 8.0);
+  world.Step();
+  CHECK(world.time() == Approx(0.05));
+  const libsumo::TraCIPosition p = libsumo::Vehicle::getPosition("ego");
+  CHECK(p.x == Approx(s(kX) + ego.front() * std::cos(0.05)).margin(1e-6));
+  CHECK(p.y == Approx(s(kY) + ego.front() * std::sin(0.05)).margin(1e-6));
+  CHECK(libsumo::Vehicle::getAngle("ego") == Approx(90.0 - 0.05 * 180.0 / kPi).margin(1e-6));
+  CHECK(libsumo::Vehicle::getLength("ego") == Approx(ego.length));
+  CHECK(libsumo::Vehicle::getWidth("ego") == Approx(ego.width));
+  CHECK(world.EgoLane() == "WM_2");
+}
+
+TEST_CASE("sumo_world: driving into a pedestrian is a collision") {
+  SumoWorld world(Street("agents: [{id: ped, type: standing_pedestrian, at: {lane: WM_2, pos: 30}}]\n"),
+                  1, EgoFootprint{});
+  State s = world.ego_start();
+  world.CommandEgo(s, 0.0);
+  world.Step();
+  CHECK(world.EgoCollisions().empty());
+  s(kX) = 30.0 - 1.0;  // the pedestrian is 1 m ahead of the rear axle: inside the car
+  world.CommandEgo(s, 0.0);
+  world.Step();
+  CHECK(world.EgoCollisions() == std::vector<std::string>{"ped"});
+}
+
+TEST_CASE("sumo_world: equal seeds give equal worlds") {
+  const Scenario s = Street("agents: [{id: w, type: walking_pedestrian, route: [WM], depart_pos: 10, speed: 1.3}]\n");
+  auto run = [&] {
+    SumoWorld world(s, 3, EgoFootprint{});
+    for (int i = 0; i < 100; ++i) world.Step();
+    return world.Perceive(world.ego_start(), Horizon{1, 0.05});
+  };
+  const std::vector<TrackedObject> a = run(), b = run();
+  REQUIRE(a.size() == 1);
+  REQUIRE(b.size() == 1);
+  CHECK(a[0].box.x == b[0].box.x);
+  CHECK(a[0].box.y == b[0].box.y);
+  CHECK(a[0].box.x > 10.0);
+}
+
+TEST_CASE("sumo_world: bad scenarios are refused with the file and the field") {
+  const std::string file = kDir + "/test_world.yaml";
+  auto ego = [&](const std::string& e) {
+    return ParseScenario("version: 1\nmap: ../maps/street.net.xml\nego: " + e + "\n", file);
+  };
+  CHECK_THAT(Error(ego("{route: [WM, XX]}")),
+             Catch::Contains(file) && Catch::Contains("ego.route[1]: edge 'XX' is not in map"));
+  CHECK_THAT(Error(ego("{route: [WM, EM]}")),
+             Catch::Contains("ego.route[1]: edge 'EM' does not follow 'WM'"));
+  CHECK_THAT(Error(ego("{route: [WM], start_offset: 40}")),
+             Catch::Contains("ego.start_offset") && Catch::Contains("off the network"));
+  CHECK_THAT(Error(ego("{route: [WM], start_pos: 500}")), Catch::Contains("ego.start_pos"));
+  CHECK_THAT(Error(Street("agents: [{id: a, type: standing_pedestrian, at: {lane: QQ_1, pos: 5}}]\n")),
+             Catch::Contains("agents[0].at.lane: lane 'QQ_1' is not in map"));
+  CHECK_THAT(Error(Street("agents: [{id: a, type: parked_car, at: {lane: WM_1, pos: 900}}]\n")),
+             Catch::Contains("agents[0].at.pos") && Catch::Contains("beyond the end of lane 'WM_1'"));
+  CHECK_THAT(Error(Street("agents: [{id: a, type: car, route: [WM, MW]}]\n")),
+             Catch::Contains("agents[0].route[1]: edge 'MW' does not follow 'WM'"));
+  CHECK_THAT(Error(Street("agents: [{id: a, type: cyclist, route: [WM], depart_pos: 300}]\n")),
+             Catch::Contains("agents[0].depart_pos"));
+
+  // A map SUMO cannot load.
+  const std::filesystem::path bad = std::filesystem::temp_directory_path() / "clearance_bad_map.net.xml";
+  std::ofstream(bad) << "<net version=\"1.9\"><edge id=\"x\"><lane id=\"x_0\" shape=\"nonsense\"/></edge></net>\n";
+  Scenario s = ego("{route: [WM]}");
+  s.map = bad.string();
+  CHECK_THAT(Error(s), Catch::Contains(file) && Catch::Contains("SUMO refused the configuration"));
+  std::filesystem::remove(bad);
+}
