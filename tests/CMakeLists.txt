@@ -77,3 +77,31 @@ add_executable(planner_tests
 )
 target_link_libraries(planner_tests PRIVATE clearance_sim Catch2::Catch2 fmt::fmt)
 catch_discover_tests(planner_tests)
+
+# SUMO side of the closed loop: scenario loading, the world adapter (real SUMO), the maps.
+add_executable(sumo_tests
+  test_main.cpp
+  test_scenario.cpp
+  test_sumo_world.cpp
+)
+target_link_libraries(sumo_tests PRIVATE clearance_sim SUMO::libsumocpp Catch2::Catch2 fmt::fmt)
+target_compile_definitions(sumo_tests PRIVATE CLEARANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(sumo_tests PROPERTIES LABELS sumo ENVIRONMENT SUMO_HOME=/usr/share/sumo)
+add_test(NAME maps_current COMMAND ${CMAKE_COMMAND} -DMAPS=${PROJECT_SOURCE_DIR}/maps
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/maps_current -P ${CMAKE_CURRENT_SOURCE_DIR}/closed_loop/maps_current.cmake)
+set_tests_properties(maps_current PROPERTIES LABELS sumo)
+
+# Closed-loop regression: every scenario end to end with biasing off and on (tens of seconds).
+add_executable(closed_loop_tests
+  test_main.cpp
+  test_closed_loop.cpp
+)
+target_link_libraries(closed_loop_tests PRIVATE clearance_sim Catch2::Catch2 fmt::fmt)
+target_compile_definitions(closed_loop_tests PRIVATE CLEARANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(closed_loop_tests PROPERTIES LABELS closed_loop TIMEOUT 600
+  ENVIRONMENT SUMO_HOME=/usr/share/sumo)
+add_test(NAME cli_run COMMAND ${CMAKE_COMMAND}
+  -DCLEARANCE=$<TARGET_FILE:clearance> -DSCENARIOS=${PROJECT_SOURCE_DIR}/scenarios
+  -DMAPS=${PROJECT_SOURCE_DIR}/maps -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_run
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/closed_loop/cli_run_test.cmake)
+set_tests_properties(cli_run PROPERTIES LABELS closed_loop TIMEOUT 300)
