@@ -217,7 +217,13 @@ PlannerOutput Planner::Impl::Plan(const PlannerInput& in) {
     const TrackedObject& o = in.objects[i];
     ext[i].resize(N + 1);
     if (std::hypot(o.box.x - in.ego(kX), o.box.y - in.ego(kY)) > win_hi - s0 + 50.0) continue;  // far away
-    for (int k = 0; k <= N; ++k) ext[i][k] = Extent(o.prediction[k], win_lo, win_hi);
+    for (int k = 0; k <= N; ++k) {
+      // Footprints move little from stage to stage: search near the previous one when it was found.
+      const PathExtent& prev = k > 0 ? ext[i][k - 1] : PathExtent{};
+      ext[i][k] = prev.valid ? Extent(o.prediction[k], std::max(win_lo, prev.s_mid() - 15.0),
+                                      std::min(win_hi, prev.s_mid() + 15.0))
+                             : Extent(o.prediction[k], win_lo, win_hi);
+    }
   }
 
   // Lateral shift of the reference around intruding static objects, on the samples the

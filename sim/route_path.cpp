@@ -327,13 +327,16 @@ RoutePath::RoutePath(const RoadModel& road, const std::vector<std::string>& rout
   pieces_.back().s_end = length_;
 
   // The road around every sample.
+  std::vector<std::pair<const LaneGeometry*, Box>> boxes;  // std::map order: deterministic
+  for (const auto& [id, lane] : road.lanes) {
+    if (!lane.internal && lane.shape.size() >= 2) boxes.emplace_back(&lane, BoundingBox(lane.shape, 0.0));
+  }
   std::vector<std::vector<const LaneGeometry*>> candidates(pieces_.size());
   for (size_t pi = 0; pi < pieces_.size(); ++pi) {
     if (pieces_[pi].internal) continue;
     const Box pb = BoundingBox(road.lanes.at(pieces_[pi].lane).shape, 15.0);
-    for (const auto& [id, lane] : road.lanes) {  // std::map: deterministic order
-      if (lane.internal || id == pieces_[pi].lane || lane.shape.size() < 2) continue;
-      if (Intersects(pb, BoundingBox(lane.shape, 0.0))) candidates[pi].push_back(&lane);
+    for (const auto& [lane, box] : boxes) {
+      if (lane->id != pieces_[pi].lane && Intersects(pb, box)) candidates[pi].push_back(lane);
     }
   }
   int last_route_sample = 0;
