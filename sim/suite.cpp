@@ -575,7 +575,15 @@ SuiteRunSummary RunSuite(const SuiteConfig& suite, const SuiteRunOptions& option
         entry.error = fmt::format("killed by signal {} ({}): {}", WTERMSIG(status), strsignal(WTERMSIG(status)),
                                   LogExcerpt(j.log));
       }
-      if (!entry.ok) ++summary.failed;
+      if (!entry.ok) {
+        ++summary.failed;
+        // Paths inside the suite directory are written relative to it, so the record does not
+        // depend on where the suite ran (shards in other directories merge byte-identically).
+        const std::string prefix = dir.string() + "/";
+        for (size_t p = entry.error.find(prefix); p != std::string::npos; p = entry.error.find(prefix, p)) {
+          entry.error.erase(p, prefix.size());
+        }
+      }
       manifest.runs.push_back(entry);
       ++done;
       reaped = true;

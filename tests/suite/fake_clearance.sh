@@ -1,0 +1,24 @@
+#!/bin/sh
+# A stand-in for `clearance run SCENARIO --biasing on|off --out DIR` in the suite-runner unit
+# tests (tests/test_suite.cpp): writes a minimal run directory without SUMO, and fails on
+# demand so the runner's failure handling can be checked:
+#   scenario name containing "crash"  -> the biasing run kills itself with SIGSEGV
+#   scenario name containing "broken" -> the nominal run prints an error and exits 2
+#   scenario name containing "hang"   -> sleeps (for the timeout)
+set -e
+[ "$1" = run ] || { echo "error: expected 'run'" >&2; exit 2; }
+scenario=$2; biasing=$4; out=$6
+name=$(sed -n 's/^name: //p' "$scenario")
+case "$name" in *crash*) [ "$biasing" = on ] && kill -SEGV $$ ;; esac
+case "$name" in *broken*) [ "$biasing" = off ] && { echo "error: $scenario: agents[0].at.lane: no lane 'XX_9'" >&2; exit 2; } ;; esac
+case "$name" in *hang*) exec sleep 30 ;; esac
+mkdir -p "$out"
+if [ "$biasing" = on ]; then c=1.500000; b=true; else c=1.000000; b=false; fi
+cat > "$out/summary.json" <<JSON
+{"scenario": "$name", "biasing": $b, "seed": 1, "steps": 2, "collisions": 0, "collision_agents": [],
+ "min_clearance": $c, "passes": [{"agent": "p", "class": "pedestrian", "side": "left", "clearance": $c, "time": 1.0}],
+ "max_tube_violation": 0.0, "max_abs_yaw_rate": 0.1, "max_abs_lateral_accel": 0.5, "max_abs_lateral_jerk": 1.0,
+ "rms_lateral_error": 0.1, "solver": {"name": "fake", "failures": 0, "mean_iterations": 3.0}}
+JSON
+printf 't,solve_time_ms,iterations,fallback\n0.000000,1.000000,3,0\n0.050000,2.000000,3,0\n' > "$out/timing.csv"
+echo "$name: fake run done"
