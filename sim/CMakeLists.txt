@@ -23,6 +23,7 @@ add_executable(clearance
   run_command.cpp
   suite_command.cpp
   report_command.cpp
+  bench_command.cpp
 )
 target_link_libraries(clearance PRIVATE clearance_sim clearance_controller CLI11::CLI11 fmt::fmt)
 set_target_properties(clearance PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

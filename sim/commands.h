@@ -15,5 +15,6 @@ void AddSolveCommand(CLI::App& app, Runner* run);
 void AddRunCommand(CLI::App& app, Runner* run);
 void AddSuiteCommand(CLI::App& app, Runner* run);
 void AddReportCommand(CLI::App& app, Runner* run);
+void AddBenchCommand(CLI::App& app, Runner* run);
 
 }  // namespace clearance::cli

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   clearance::cli::AddRunCommand(app, &run);
   clearance::cli::AddSuiteCommand(app, &run);
   clearance::cli::AddReportCommand(app, &run);
+  clearance::cli::AddBenchCommand(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
