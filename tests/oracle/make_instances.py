@@ -340,6 +340,30 @@ def instances():
         objects=[Obj(pick(["pedestrian", "cyclist"]), s0=U(10, 20), l0=U(1.9, 2.2)),
                  Obj("car", s0=U(30, 45), l0=-U(2.8, 3.2), vs=-U(3, 6))],
         description="S-curve with random weights and alpha")
+
+    # --- added later (kept after the others so the seeded draws above are unchanged) ------------
+    add("bias_pressed_to_tube_edge", N=60, speeds=speed_profile(60, U(6, 8)), kappa_of_s=const(0.0),
+        tube=(-0.35, 0.9), alpha=10.0,
+        objects=[Obj("pedestrian", s0=U(12, 15), l0=U(1.7, 1.9))],
+        description="biasing pushes the ego onto the right edge of a tight tube (tube active, no slack)")
+
+    def shifted(k0, k1, lo_mid):
+        def tube(k):
+            r = 0.5 - 0.5 * math.cos(2.0 * math.pi * min(1.0, max(0.0, (k - k0) / (k1 - k0))))
+            return (-1.0 + r * (lo_mid + 1.0), 1.0)
+        return tube
+    add("tube_excludes_reference", N=60, speeds=speed_profile(60, U(8, 10)), kappa_of_s=const(U(-0.02, 0.02)),
+        tube=shifted(10, 50, U(0.15, 0.25)), biasing=False,
+        description="the tube leaves the reference (e_min > 0 mid-horizon): the ego must move left")
+    add("steep_sigmoid_high_alpha", N=70, speeds=speed_profile(70, U(7, 9)),
+        kappa_of_s=s_shape(U(0.02, 0.03), U(35, 45)), alpha=50.0, tube=(-1.1, 1.0),
+        objects=[Obj("cyclist", s0=U(14, 18), l0=U(1.9, 2.0), vs=U(2, 3))],
+        description="S-curve, alpha 50 (strong biasing) against a cyclist on the left")
+    add("s_curve_narrowing_both_sides_N45", N=45, speeds=speed_profile(45, U(9, 11)),
+        kappa_of_s=s_shape(U(0.03, 0.04), U(22, 26)), tube=(-1.2, 1.1), junction=(25, 0.2), alpha=8.0,
+        objects=[Obj("pedestrian", s0=U(8, 11), l0=U(1.9, 2.1)),
+                 Obj("cyclist", s0=U(14, 18), l0=-U(1.9, 2.1), vs=-U(3, 4))],
+        description="S-curve, pedestrian left and oncoming cyclist right, tube narrowing to +-0.2, N 45")
     return out
 
 

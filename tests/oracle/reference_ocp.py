@@ -502,6 +502,10 @@ def solve(problem, feas_tol=1e-7, maxiter=500, ftol=1e-13, extra_starts=2, seed=
     if P.biasing and nlp.n_s:
         for shift in (0.3,):
             starts.append(("feedback-bias-%.1f" % shift, feedback_guess(P, _bias_target(P, shift))))
+        if P.sides["left"]["k"].size and P.sides["right"]["k"].size:
+            # Objects on both sides: the biased optimum may pass nearer either one; start from both.
+            for off in (-0.4, 0.4):
+                starts.append(("feedback-offset%+.1f" % off, feedback_guess(P, off)))
     for i in range(extra_starts):
         starts.append(("random-%d" % i, np.clip(starts[1][1] + rng.normal(0.0, 0.05, P.N), P.u_min, P.u_max)))
 

@@ -14,8 +14,13 @@ import os
 import sys
 import unittest
 
-import numpy as np
-import scipy.integrate
+try:
+    import numpy as np
+    import scipy.integrate
+except ImportError as exc:  # a failure, not a skip: CI must provide them
+    print("oracle self-test: %s lacks numpy/scipy (%s); on Debian: apt-get install python3-scipy"
+          % (sys.executable, exc))
+    sys.exit(1)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
@@ -239,7 +244,8 @@ class CheckSolution(unittest.TestCase):
 
     def test_rejects_an_infeasible_solution(self):
         sol = copy.deepcopy(self.sol)
-        k = [i for i, st in enumerate(self.p["stages"]) if st["left"]][0]
+        k = int(np.argmin(sol["s"]))  # an active safety bound
+        self.assertLess(sol["s"][k], 0.99)
         sol["s"][k] += 1e-3  # above the safety bound, and cheaper
         s, eps = np.array(sol["s"]), np.array(sol["slack"])
         sol["cost"], _ = R.evaluate(self.p, sol["u"], s, eps)
