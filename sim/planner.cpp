@@ -401,7 +401,7 @@ PlannerOutput Planner::Impl::Plan(const PlannerInput& in) {
   }
   out.speed_command = v[0];
   out.lane = path.PieceAt(s0).lane;
-  out.route_remaining = path.length() - (s0 + front);
+  out.route_remaining = path.length() - (s0 + front + v[0] * Ts);
   return out;
 }
 

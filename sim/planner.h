@@ -66,8 +66,10 @@ struct PlannerOutput {
   std::vector<Stage> stages;
   double speed_command = 0.0;  ///< speed the ego should drive over the next step [m/s]
   std::string lane;            ///< route lane the ego is on now
-  /// Distance from the ego's FRONT bumper (rear axle + EgoFootprint::front()) to the end of the
-  /// route along the path [m]; ≤ 0 once the front reaches the end (so the ego ends on the net).
+  /// Distance along the path from where the ego's FRONT bumper (rear axle + EgoFootprint::front())
+  /// will be after this step (speed_command·Ts further) to the end of the route [m]. ≤ 0 means
+  /// this step would carry the front past the end of the last lane (off the network at a dead
+  /// end): stop the run instead of stepping.
   double route_remaining = 0.0;
   double s = 0.0;                ///< the ego's arc length along the route path [m]
   std::vector<double> stage_s;   ///< N+1 arc lengths of the stages' reference points [m]

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <fmt/format.h>
+
 #include "input_error.h"
 #include "planner.h"
 #include "planner_fixtures.h"
@@ -51,7 +53,8 @@ TEST_CASE("planner: on a free street the reference is the lane centreline, sampl
   CheckTubeOrdered(out);
   CHECK(out.lane == "AB_2");
   CHECK(out.s == Approx(5.0).margin(1e-9));
-  CHECK(out.route_remaining == Approx(195.0 - kEgo.front()).margin(1e-6));  // from the front bumper
+  // From the front bumper after this step.
+  CHECK(out.route_remaining == Approx(195.0 - kEgo.front() - out.speed_command * 0.05).margin(1e-6));
   double v_prev = 0.0;
   for (int i = 0; i <= kHorizon.N; ++i) {
     const Stage& st = out.stages[i];
@@ -451,4 +454,78 @@ TEST_CASE("planner: a netgenerate grid through SUMO's road model, either traffic
   CHECK(lanes.size() >= 5);  // A0B0, B0's internal lane(s), B0B1, B1's, B1C1
   CHECK(lanes.front() == "A0B0_2");
   CHECK(lanes.back() == "B1C1_2");
+}
+
+TEST_CASE("planner: a netconvert street with odd widths, two lanes one way and a bent edge", "[sumo]") {
+  const bool lefthand = GENERATE(true, false);
+  CAPTURE(lefthand);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / (lefthand ? "clearance_planner_nc_lht" : "clearance_planner_nc_rht");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "n.nod.xml") << R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="100" y="0"/>
+    <node id="C" x="100" y="120"/></nodes>)";
+  // Mirrored for right-hand traffic so that the turn at B is toward the kerb either way.
+  const double m = lefthand ? 1.0 : -1.0;
+  std::ofstream(dir / "n.edg.xml") << fmt::format(
+      R"(<edges><edge id="AB" from="A" to="B" numLanes="2" width="2.9" speed="13.89"/>
+      <edge id="BA" from="B" to="A" numLanes="1" width="3.4" speed="13.89"/>
+      <edge id="BC" from="B" to="C" numLanes="1" width="3.6" speed="13.89" shape="100,0 {} {} 100,120"/>
+      <edge id="CB" from="C" to="B" numLanes="1" width="3.6" speed="13.89" shape="100,120 {} {} 100,0"/></edges>)",
+      fmt::format("{},40", 100 + 15 * m), fmt::format("{},80", 100 + 12 * m), fmt::format("{},80", 100 + 12 * m),
+      fmt::format("{},40", 100 + 15 * m));
+  const std::string net = (dir / "n.net.xml").string();
+  const std::string cmd = "cd " + dir.string() +
+                          " && SUMO_HOME=/usr/share/sumo netconvert --node-files n.nod.xml --edge-files n.edg.xml " +
+                          (lefthand ? "--lefthand " : "") +
+                          "--sidewalks.guess --no-turnarounds --offset.disable-normalization --no-warnings -o " + net +
+                          " > /dev/null 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  const Scenario scenario = ParseScenario(
+      "version: 1\nmap: " + net + "\nduration: 60\nego:\n  route: [AB, BC]\n  start_pos: 5\n"
+      "  start_speed: 5\n  target_speed: 8\n",
+      (dir / "inline.yaml").string());
+  SumoWorld world(scenario, 1, kEgo);
+  const RoadModel& road = world.road();
+  const double k = road.kerb_sign();
+  Planner planner(road, scenario.ego.route, PlannerSettings{}, kEgo, kHorizon);
+  const RoutePath& path = planner.path();
+  REQUIRE(path.pieces().size() >= 3);
+  CHECK(path.pieces().front().lane == "AB_1");  // kerb-most car lane (AB_0 is the sidewalk)
+  CHECK(path.pieces().front().width == Approx(2.9));
+  CHECK(path.pieces().back().lane == "BC_1");
+  CHECK(path.pieces().back().width == Approx(3.6));
+  // On AB: kerb side the sidewalk, centre side the second lane of the same direction.
+  const PathSample& a = path.SampleAt(40.0);
+  CHECK((lefthand ? a.left_beyond : a.right_beyond) == Beyond::kSidewalk);
+  CHECK((lefthand ? a.right_beyond : a.left_beyond) == Beyond::kDrivable);
+  CHECK(std::abs(lefthand ? a.right_far : a.left_far) == Approx(1.45 + 2.9).margin(0.02));
+
+  State state = world.ego_start();
+  double v = world.ego_start_speed();
+  bool finished = false;
+  for (int step = 0; step < 1500 && !finished; ++step) {
+    PlannerInput in;
+    in.ego = state;
+    in.speed = v;
+    in.objects = world.Perceive(state, kHorizon);
+    const PlannerOutput out = planner.Plan(in);
+    CheckTubeOrdered(out);
+    if (out.route_remaining <= 0.0) {
+      finished = true;
+      break;
+    }
+    // Never over the kerb: at most the lane's half width (2.9 or 3.6 m lanes) less half the ego.
+    for (int i = 0; i <= kHorizon.N; ++i) {
+      const double half = path.PieceAt(out.stage_s[i]).width / 2;
+      REQUIRE(KerbBound(out.stages[i], k) <= std::max(half, 1.8) - kHw + 0.05);
+      REQUIRE(std::abs(out.stages[i].ref.kappa) <= 0.2 + 1e-12);
+    }
+    const ReferencePose& next = out.stages[1].ref;
+    state << next.x, next.y, next.theta, next.kappa, next.kappa;
+    v = out.speed_command;
+    world.CommandEgo(state, v);
+    world.Step();
+    REQUIRE_FALSE(world.EgoLane().empty());
+  }
+  CHECK(finished);
 }
