@@ -10,6 +10,7 @@
 #include "mpc_problem.h"
 #include "object_selector.h"
 #include "planner.h"
+#include "solvers/solver.h"
 
 namespace clearance::sim {
 
@@ -60,7 +61,9 @@ struct EgoConfig {
 };
 
 struct ControllerConfig {
-  std::string solver = "nlopt";  ///< MakeSolver() name; `clearance run --solver` overrides
+  /// MakeSolver() name, by default the program's default backend (SolverNames().front());
+  /// `clearance run --solver` overrides.
+  std::string solver = SolverNames().front();
   int max_iterations = 200;      ///< backend iteration budget per solve
   Weights weights;
   VehicleLimits vehicle;

@@ -45,7 +45,7 @@ TEST_CASE("scenario: a minimal file gets every default") {
   CHECK(s.ego.target_speed == EgoConfig{}.target_speed);
   CHECK(s.planner.target_speed == s.ego.target_speed);
   CHECK(s.planner.object_margin == PlannerSettings{}.object_margin);
-  CHECK(s.controller.solver == "nlopt");
+  CHECK(s.controller.solver == SolverNames().front());
   CHECK_FALSE(s.controller.biasing.enabled);
   CHECK(s.controller.weights.q_lat == Weights{}.q_lat);
   CHECK(s.controller.safety.For(ObjectClass::kPedestrian).b == SafetySettings{}.For(ObjectClass::kPedestrian).b);
