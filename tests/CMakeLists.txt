@@ -107,3 +107,13 @@ add_test(NAME cli_run COMMAND ${CMAKE_COMMAND}
   -DMAPS=${PROJECT_SOURCE_DIR}/maps -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_run
   -P ${CMAKE_CURRENT_SOURCE_DIR}/closed_loop/cli_run_test.cmake)
 set_tests_properties(cli_run PROPERTIES LABELS closed_loop TIMEOUT 300)
+
+# Scenario suites end to end with the real binary and SUMO (tests/suite/): local, sharded into
+# two directories and merged, bad input; and on a one-machine Slurm cluster the test starts
+# itself (needs root, slurm-wlm and munge; skipped, exit 77, without them).
+add_test(NAME suite_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/suite/suite_cli_test.sh
+  $<TARGET_FILE:clearance> ${PROJECT_SOURCE_DIR}/scenarios/ci_suite.yaml ${CMAKE_CURRENT_BINARY_DIR}/suite_cli)
+set_tests_properties(suite_cli PROPERTIES LABELS "suite" TIMEOUT 600)
+add_test(NAME suite_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/suite/slurm_suite_test.sh
+  $<TARGET_FILE:clearance> ${PROJECT_SOURCE_DIR}/scenarios/ci_suite.yaml ${CMAKE_CURRENT_BINARY_DIR}/suite_slurm)
+set_tests_properties(suite_slurm PROPERTIES LABELS "suite;slurm" TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

@@ -1,0 +1,44 @@
+#!/bin/sh
+# End-to-end with the real binary (SUMO): `clearance suite` locally, the same suite as two
+# shards in two directories merged by `clearance report`, byte-identical deterministic files;
+# and the bad-input contract (exit 2, message naming the problem).
+#
+# usage: suite_cli_test.sh CLEARANCE SUITE WORK
+set -eu
+CLEARANCE=$1
+SUITE=$2
+WORK=$3
+rm -rf "$WORK"
+mkdir -p "$WORK"
+fail() { echo "FAIL: $*"; exit 1; }
+
+set +e
+"$CLEARANCE" suite "$SUITE" --out "$WORK/all" -j 2 --no-progress; rc_all=$?
+"$CLEARANCE" suite "$SUITE" --out "$WORK/a" --shard 0/2 -j 2 --no-progress; rc_a=$?
+"$CLEARANCE" suite "$SUITE" --out "$WORK/b" --shard 1/2 -j 2 --no-progress; rc_b=$?
+set -e
+[ $rc_all -le 1 ] && [ $rc_a -le 1 ] && [ $rc_b -le 1 ] || fail "suite exit codes $rc_all $rc_a $rc_b"
+[ ! -f "$WORK/a/summary.json" ] || fail "a shard wrote a report on its own"
+"$CLEARANCE" report "$WORK/a" "$WORK/b" --out "$WORK/merged"
+for f in summary.json clearance_nominal.csv clearance_biasing.csv histogram.svg; do
+  cmp "$WORK/all/$f" "$WORK/merged/$f" || fail "$f differs between the single and the merged shard run"
+done
+for f in report.md timing.json histogram.png; do [ -s "$WORK/all/$f" ] || fail "$f missing"; done
+grep -q '| nominal | all |' "$WORK/all/report.md" || fail "report.md has no clearance table"
+# `clearance report` rebuilds the same deterministic files in place.
+cp "$WORK/all/summary.json" "$WORK/summary.before"
+"$CLEARANCE" report "$WORK/all"
+cmp "$WORK/summary.before" "$WORK/all/summary.json" || fail "report rebuild changed summary.json"
+
+expect2() {
+  what=$1; shift
+  set +e; "$@" >"$WORK/out.txt" 2>&1; rc=$?; set -e
+  [ $rc = 2 ] || { cat "$WORK/out.txt"; fail "$what: exit $rc, expected 2"; }
+  grep -q "$what" "$WORK/out.txt" || { cat "$WORK/out.txt"; fail "message does not say '$what'"; }
+}
+expect2 "cannot open suite file" "$CLEARANCE" suite "$WORK/nope.yaml" --out "$WORK/x"
+expect2 "expected I/N" "$CLEARANCE" suite "$SUITE" --out "$WORK/x" --shard 2
+expect2 "need 0 ≤ I < N" "$CLEARANCE" suite "$SUITE" --out "$WORK/x" --shard 2/2
+expect2 "not a suite directory" "$CLEARANCE" report "$WORK/a/runs"
+expect2 "shard 1 of 2" "$CLEARANCE" report "$WORK/a"
+echo "PASS"
