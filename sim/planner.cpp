@@ -144,14 +144,18 @@ struct Planner::Impl {
     return out;
   }
 
-  /// Where the ego body may go for a shift of the reference at sample i (e, + left).
+  /// Where the ego body may go for a shift of the reference at a sample (e, + left): as far as
+  /// the tube could ever reach there (lane edge, + oncoming_reach into a car lane, over a bike
+  /// lane if allowed), so that a shifted reference is inside the tube while the reach is free.
   std::pair<double, double> ShiftLimits(const PathSample& p) const {
-    auto open = [&](Beyond b) {
-      return b == Beyond::kDrivable || (b == Beyond::kBikeLane && settings.allow_bike_lane);
+    auto limit = [&](Beyond b, double edge, double far, double side) {
+      if (b == Beyond::kBikeLane && settings.allow_bike_lane) return far;
+      if (b == Beyond::kDrivable) return side > 0 ? std::min(far, edge + settings.oncoming_reach)
+                                                  : std::max(far, edge - settings.oncoming_reach);
+      return edge;
     };
-    const double left = open(p.left_beyond) ? p.left_far : p.left_edge;
-    const double right = open(p.right_beyond) ? p.right_far : p.right_edge;
-    return {right, left};
+    return {limit(p.right_beyond, p.right_edge, p.right_far, -1.0),
+            limit(p.left_beyond, p.left_edge, p.left_far, 1.0)};
   }
 
   PlannerOutput Plan(const PlannerInput& in);

@@ -529,3 +529,41 @@ TEST_CASE("planner: a netconvert street with odd widths, two lanes one way and a
   }
   CHECK(finished);
 }
+
+TEST_CASE("planner: a parked car blocking more than the tube can reach around is waited behind") {
+  const bool lefthand = GENERATE(true, false);
+  // Near edge of the parked car from the lane centre: 0.2 m → shift 1.165 m fits the lane plus the
+  // 0.5 m reach (≤ 1.235 m) and the ego passes; −0.1 m → 1.465 m does not: it stops behind.
+  const double near_edge = GENERATE(0.2, -0.1);
+  CAPTURE(lefthand, near_edge);
+  const RoadModel road = StraightStreet(lefthand, 200.0);
+  const double k = road.kerb_sign();
+  const PlannerSettings s;
+  const OrientedBox car{60.0, k * (1.6 + near_edge + 0.9), 0.0, 4.5, 1.8};
+  const TrackedObject parked = MovingObject("parked", ObjectClass::kStatic, car, Point(0, 0), kHorizon.N,
+                                            kHorizon.Ts, /*is_static=*/true);
+  Planner planner(road, {"AB"}, s, kEgo, kHorizon);
+  ReferencePose pose{5.0, k * 1.6, 0.0, 0.0};
+  double v = 8.0, min_gap = 1e9;
+  for (int step = 0; step < 500; ++step) {
+    const PlannerOutput out = planner.Plan(At(pose.x, pose.y, pose.theta, v, {parked}));
+    CheckTubeOrdered(out);
+    for (const Stage& st : out.stages) {  // the (shifted) reference stays inside its tube
+      REQUIRE(st.e_lat_min <= 1e-9);
+      REQUIRE(st.e_lat_max >= -1e-9);
+    }
+    pose = out.stages[1].ref;
+    v = out.speed_command;
+    const BoxSeparation sep = Separation(kEgo.At(pose.x, pose.y, pose.theta), car);
+    if (sep.longitudinal_overlap) min_gap = std::min(min_gap, sep.lateral);
+    REQUIRE((sep.longitudinal_overlap ? sep.lateral : 1.0) > 0.0);  // never touches it
+  }
+  if (near_edge > 0.0) {
+    CHECK(pose.x > 100.0);
+    CHECK(min_gap >= s.static_obstacle_clearance - 0.02);
+  } else {
+    CHECK(v < 0.05);
+    CHECK(pose.x + kEgo.front() < 60.0 - 2.25);
+    CHECK(pose.x + kEgo.front() > 60.0 - 2.25 - s.standstill_gap - 1.0);
+  }
+}
