@@ -195,6 +195,22 @@ TEST_CASE("sumo_world: the ego is placed exactly where commanded, as a front bum
   CHECK(world.EgoLane() == "WM_2");
 }
 
+TEST_CASE("sumo_world: other agents see the ego: a follower stops behind it") {
+  SumoWorld world(Street("agents: [{id: follower, type: car, route: [WM, ME], depart_pos: 0, speed: 10}]\n"),
+                  1, EgoFootprint{});
+  const EgoFootprint ego;
+  const State s = world.ego_start();  // held at its start, standing
+  for (int i = 0; i < 300; ++i) {
+    world.CommandEgo(s, 0.0);
+    world.Step();
+    REQUIRE(world.EgoCollisions().empty());
+  }
+  const libsumo::TraCIPosition front = libsumo::Vehicle::getPosition("follower");
+  CHECK(front.x < s(kX) - ego.rear_overhang);  // behind the ego's rear bumper
+  CHECK(front.x > s(kX) - ego.rear_overhang - 10.0);  // and queued up to it, not stuck at its start
+  CHECK(libsumo::Vehicle::getSpeed("follower") < 0.1);
+}
+
 TEST_CASE("sumo_world: driving into a pedestrian is a collision") {
   SumoWorld world(Street("agents: [{id: ped, type: standing_pedestrian, at: {lane: WM_2, pos: 30}}]\n"),
                   1, EgoFootprint{});
