@@ -1,5 +1,5 @@
 // `clearance suite SUITE [--out DIR] [-j N] [--shard I/N] [--solver NAME] [--timeout S]
-//                        [--slurm [--tasks N] [--partition P]] [--no-report] [--no-progress]`
+//                        [--slurm [--tasks N] [--partition P]] [--no-report] [--no-progress] [--list]`
 // Runs a scenario suite (docs/suites.md): every scenario nominal and biasing on the same seed,
 // each run a `clearance run` child process, N at a time. Exit status 0 when every run
 // succeeded, 1 when any failed (each is recorded with its error; the suite goes on), 2 on bad
@@ -57,6 +57,7 @@ void AddSuiteCommand(CLI::App& app, Runner* run) {
     std::string partition;
     bool no_report = false;
     bool no_progress = false;
+    bool list = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("suite", "Run a scenario suite (nominal and biasing), in parallel or on Slurm");
@@ -74,10 +75,22 @@ void AddSuiteCommand(CLI::App& app, Runner* run) {
   cmd->add_option("--partition", opt->partition, "Slurm partition (default: the cluster's default)");
   cmd->add_flag("--no-report", opt->no_report, "Do not rebuild the report at the end");
   cmd->add_flag("--no-progress", opt->no_progress, "No progress line");
+  cmd->add_flag("--list", opt->list, "Print the scenarios (name, seed, agents, shard) and exit; runs nothing");
   cmd->callback([run, opt] {
     *run = [opt] {
       const SuiteConfig suite = LoadSuiteFile(opt->suite);
       const Shard shard = ParseShard(opt->shard);
+      if (opt->list) {
+        const std::vector<SuiteUnit> units = ExpandSuite(suite);
+        const std::vector<int> mine = ShardUnits(static_cast<int>(units.size()), shard);
+        for (const int u : mine) {
+          const Scenario& s = units[u].scenario;
+          std::cout << fmt::format("{:4d} {:<28} seed {:>6}  {:>2} agents  target {:.3f} m/s  {:g} s\n", u,
+                                   units[u].name, s.seed, s.agents.size(), s.ego.target_speed, s.duration);
+        }
+        std::cout << fmt::format("{} of {} scenarios, {} runs\n", mine.size(), units.size(), 2 * mine.size());
+        return 0;
+      }
       SuiteRunOptions o;
       o.out = opt->out.empty() ? fmt::format("results/suite_{}", suite.name) : opt->out;
       o.shard = shard;
