@@ -143,7 +143,8 @@ ShardManifest ManifestFromJson(const nlohmann::json& j, const std::string& where
   return m;
 }
 
-std::vector<RunEntry> CollectRuns(const std::vector<std::string>& dirs, std::string* suite_name) {
+std::vector<RunEntry> CollectRuns(const std::vector<std::string>& dirs, std::string* suite_name,
+                                  std::vector<int>* missing_shards, int* shard_count) {
   if (dirs.empty()) throw InputError("report: no suite directory given");
   std::string suite;
   int shards = -1, units = -1;
@@ -179,8 +180,14 @@ std::vector<RunEntry> CollectRuns(const std::vector<std::string>& dirs, std::str
     }
   }
   for (int i = 0; i < shards; ++i) {
-    if (!seen_shards.count(i)) throw InputError(fmt::format("report: shard {} of {} of suite '{}' is missing", i, shards, suite));
+    if (seen_shards.count(i)) continue;
+    if (!missing_shards) {
+      throw InputError(fmt::format("report: shard {} of {} of suite '{}' is missing (--partial reports without it)", i,
+                                   shards, suite));
+    }
+    missing_shards->push_back(i);
   }
+  if (shard_count) *shard_count = shards;
   std::sort(runs.begin(), runs.end(), [](const RunEntry& a, const RunEntry& b) {
     return a.unit != b.unit ? a.unit < b.unit : a.variant < b.variant;
   });
@@ -335,6 +342,7 @@ ojson SuiteSummaryJson(const SuiteReport& r) {
     if (!run.entry.ok) failed.push_back({{"name", run.entry.name}, {"variant", VariantName(run.entry.variant)}});
   }
   j["failed_runs"] = failed;
+  if (!r.missing_shards.empty()) j["missing_shards"] = r.missing_shards;  // partial reports only
   j["histogram"] = {{"bin_width", r.histogram.bin_width}, {"max_clearance", r.histogram.max_clearance}};
   j["tube_tolerance"] = r.tube_tolerance;
   ojson variants;
@@ -401,6 +409,11 @@ std::string ReportMarkdown(const SuiteReport& r, bool have_png) {
   std::string s = fmt::format("# Suite `{}`\n\n", r.suite);
   s += fmt::format("{} runs ({} scenarios × nominal/biasing on the same seed), {} failed.\n\n", r.runs.size(),
                    r.runs.size() / 2, n.failed_runs + b.failed_runs);
+  if (!r.missing_shards.empty()) {
+    std::string list;
+    for (const int i : r.missing_shards) list += (list.empty() ? "" : ", ") + std::to_string(i);
+    s += fmt::format("**Partial report:** shard(s) {} of {} missing.\n\n", list, r.shards);
+  }
   s += "## Lateral clearance while passing (the paper's Fig. 6)\n\n";
   s += have_png ? "![clearance histograms](histogram.png)\n\n" : "";
   s += fmt::format("[histogram.svg](histogram.svg) · data: [clearance_nominal.csv](clearance_nominal.csv), "
@@ -481,12 +494,17 @@ void WriteSuiteReport(const std::string& out_dir, const SuiteReport& r, std::str
   WriteFileAtomic((d / "summary.json").string(), DumpJson(SuiteSummaryJson(r)));
 }
 
-int RebuildReport(const std::vector<std::string>& dirs, const std::string& out_dir, std::string* png_error) {
+int RebuildReport(const std::vector<std::string>& dirs, const std::string& out_dir, std::string* png_error,
+                  bool partial) {
   std::string suite;
-  const std::vector<RunEntry> entries = CollectRuns(dirs, &suite);
+  std::vector<int> missing;
+  int shards = 1;
+  const std::vector<RunEntry> entries = CollectRuns(dirs, &suite, partial ? &missing : nullptr, &shards);
   std::vector<RunResult> runs;
   for (const RunEntry& e : entries) runs.push_back(LoadRunResult(e));
-  const SuiteReport report = BuildSuiteReport(suite, std::move(runs));
+  SuiteReport report = BuildSuiteReport(suite, std::move(runs));
+  report.shards = shards;
+  report.missing_shards = missing;
   WriteSuiteReport(out_dir, report, png_error);
   return report.variants[0].failed_runs + report.variants[1].failed_runs;
 }

@@ -89,7 +89,10 @@ RunResult LoadRunResult(const RunEntry& entry);
 /// that all N shards are there exactly once, and returns the runs (`root` set to the suite dir
 /// they came from) ordered by (unit, variant). InputError naming the directory and what is
 /// missing or inconsistent (a shard missing or twice, a run listed twice, another suite).
-std::vector<RunEntry> CollectRuns(const std::vector<std::string>& dirs, std::string* suite_name);
+/// With `missing_shards` non-null, missing shards are listed there instead of refused (a partial
+/// report, e.g. of a Slurm array still running).
+std::vector<RunEntry> CollectRuns(const std::vector<std::string>& dirs, std::string* suite_name,
+                                  std::vector<int>* missing_shards = nullptr, int* shards = nullptr);
 
 /// count, min, p10, median, mean (NaN when empty). Percentiles interpolate linearly between
 /// order statistics: p_q = x[(n−1) q] (the "type 7" definition).
@@ -127,6 +130,8 @@ struct SuiteReport {
   std::vector<RunResult> runs;     ///< ordered by (unit, variant)
   VariantSummary variants[2];      ///< [nominal, biasing]
   double tube_tolerance = 0.01;    ///< [m]
+  int shards = 1;
+  std::vector<int> missing_shards;  ///< non-empty only for a partial report
   HistogramSettings histogram;
 };
 
@@ -143,6 +148,8 @@ void WriteSuiteReport(const std::string& out_dir, const SuiteReport& r, std::str
 
 /// `clearance report DIR...`: collect, load, build and write into out_dir. Returns the number of
 /// failed runs.
-int RebuildReport(const std::vector<std::string>& dirs, const std::string& out_dir, std::string* png_error);
+/// With `partial`, missing shards are allowed and named in the report.
+int RebuildReport(const std::vector<std::string>& dirs, const std::string& out_dir, std::string* png_error,
+                  bool partial = false);
 
 }  // namespace clearance::sim

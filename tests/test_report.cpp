@@ -168,6 +168,12 @@ TEST_CASE("shards in separate directories merge byte-identically to the single r
   CHECK_THROWS_WITH(RebuildReport({a.string(), a.string(), b.string()}, out.string(), nullptr),
                     Catch::Contains("appears twice"));
   CHECK_THROWS_AS(RebuildReport({single.string(), a.string()}, out.string(), nullptr), InputError);
+  // --partial: the report is written from shard 0 alone and says shard 1 is missing.
+  RebuildReport({a.string()}, out.string(), nullptr, true);
+  const auto partial = nlohmann::json::parse(Read(out / "summary.json"));
+  CHECK(partial["missing_shards"] == std::vector<int>{1});
+  CHECK(partial["runs"] == 4);
+  CHECK(Read(out / "report.md").find("**Partial report:** shard(s) 1 of 2 missing.") != std::string::npos);
 }
 
 TEST_CASE("failed and unreadable runs are reported, the rest still counted") {
