@@ -95,7 +95,7 @@ def check(problem, solution, expected=None, name="problem"):
         if cost > ref * (1.0 + OPTIMALITY_REL_TOL) + OPTIMALITY_ABS_TOL:
             failures.append("%s: cost %.10g exceeds the reference optimum %.10g by %.4g%% (tol %.2g%%)"
                             % (name, cost, ref, 100.0 * gap, 100.0 * OPTIMALITY_REL_TOL))
-        elif cost < ref * (1.0 - 1e-6) - OPTIMALITY_ABS_TOL:
+        elif cost < ref * (1.0 - 1e-6) - OPTIMALITY_ABS_TOL and viol <= VIOLATION_TOL:
             notes.append("%s: cost %.10g is %.4g%% BELOW the reference optimum %.10g (oracle not globally optimal)"
                          % (name, cost, -100.0 * gap, ref))
         notes.append("%s: status %s, cost %.10g, reference %.10g, gap %+.3g%%, violation %.2g"

@@ -8,13 +8,6 @@ foreach(var CLEARANCE SOLVER PROBLEM EXPECTED PYTHON CHECK WORK)
   endif()
 endforeach()
 
-execute_process(COMMAND "${PYTHON}" -c "import numpy, scipy"
-  RESULT_VARIABLE py_rc OUTPUT_VARIABLE py_out ERROR_VARIABLE py_err)
-if(NOT py_rc EQUAL 0)
-  message(FATAL_ERROR "golden test needs numpy and scipy for ${PYTHON} (set CLEARANCE_ORACLE_PYTHON, "
-    "or on Debian: apt-get install python3-scipy):\n${py_err}")
-endif()
-
 get_filename_component(name "${PROBLEM}" NAME_WE)
 file(MAKE_DIRECTORY "${WORK}")
 set(solution "${WORK}/${name}.solution.json")
@@ -29,5 +22,6 @@ execute_process(COMMAND "${PYTHON}" "${CHECK}" "${PROBLEM}" "${solution}" "${EXP
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "${out}${err}")
 if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "golden check failed for ${name} with solver ${SOLVER} (solution kept in ${solution})")
+  # check_solution.py exits 2 (with the reason above) when PYTHON lacks numpy/scipy.
+  message(FATAL_ERROR "golden check failed for ${name} with solver ${SOLVER} (exit ${rc}; solution kept in ${solution})")
 endif()

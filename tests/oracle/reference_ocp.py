@@ -25,7 +25,6 @@ import math
 import warnings
 
 import numpy as np
-import scipy.optimize
 
 STATE_DIM = 5  # x, y, theta, kappa, kappa_des
 
@@ -217,7 +216,7 @@ def _violations(P, u, s, eps, xs, e):
         "u_bounds": float(np.max(np.maximum(0.0, np.maximum(u - P.u_max, P.u_min - u)), initial=0.0)),
         "kappa_bounds": float(np.max(np.maximum(0.0, np.maximum(xs[1:, 3] - P.kappa_max, P.kappa_min - xs[1:, 3])),
                                      initial=0.0)),
-        "slack_nonneg": float(np.max(np.maximum(0.0, -eps), initial=0.0)),
+        "slack_nonneg": float(np.max(np.maximum(0.0, -eps), initial=0.0)) + 0.0,
         "tube": float(np.max(np.maximum(0.0, np.maximum(e - P.e_max - eps, P.e_min - eps - e)), initial=0.0)),
         "safety": 0.0,
     }
@@ -470,6 +469,7 @@ def _bias_target(P, shift):
 
 
 def _slsqp(nlp, z0, maxiter, ftol):
+    import scipy.optimize  # only the solver needs it; evaluate() needs numpy alone
     y0 = z0 / nlp.scale
     lb, ub = nlp.lb / nlp.scale, nlp.ub / nlp.scale
     bnds = [(None if np.isinf(l) else l, None if np.isinf(h) else h) for l, h in zip(lb, ub)]
