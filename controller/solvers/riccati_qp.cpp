@@ -82,6 +82,13 @@ void RiccatiQp::Resize(int N) {
   N_ = N;
   stages_.assign(N + 1, QpStage{});
   work_.assign(N + 1, Work{});
+  solved_once_ = false;
+}
+
+void RiccatiQp::SetMultiplierGuess(int k, int r, double lambda) {
+  work_[k].lambda(r) = lambda;
+  work_[k].rows = stages_[k].rows;
+  solved_once_ = true;
 }
 
 double RiccatiQp::Objective() const {
@@ -146,9 +153,15 @@ bool RiccatiQp::Factor() {
     if (k < N_) {
       const Mx& Pn = work_[k + 1].P;
       const Mx PA = Pn * s.A;
-      const Eigen::Matrix<double, kQpStateSize, kQpInputSize> PB = Pn * s.B;
-      Hvv.noalias() += s.B.transpose() * PB;
-      Hvx.noalias() += s.B.transpose() * PA;
+      if (z.single_input) {  // B = [b 0 0]: only the first input enters the dynamics
+        const Eigen::Matrix<double, kQpStateSize, 1> Pb = Pn * s.B.col(0);
+        Hvv(0, 0) += s.B.col(0).dot(Pb);
+        Hvx.row(0).noalias() += Pb.transpose() * s.A;
+      } else {
+        const Eigen::Matrix<double, kQpStateSize, kQpInputSize> PB = Pn * s.B;
+        Hvv.noalias() += s.B.transpose() * PB;
+        Hvx.noalias() += s.B.transpose() * PA;
+      }
       Hxx.noalias() += s.A.transpose() * PA;
     }
     // Rounding (barrier curvatures λ/t ≫ 1 late in the iteration) can leave H_vv slightly
@@ -180,7 +193,11 @@ void RiccatiQp::SolveLq() {
     hv = z.gt.tail<kQpInputSize>();
     hx = z.gt.head<kQpStateSize>();
     if (k < N_) {
-      hv.noalias() += s.B.transpose() * work_[k + 1].p;
+      if (z.single_input) {
+        hv(0) += s.B.col(0).dot(work_[k + 1].p);
+      } else {
+        hv.noalias() += s.B.transpose() * work_[k + 1].p;
+      }
       hx.noalias() += s.A.transpose() * work_[k + 1].p;
     }
     z.kff = -hv;
@@ -198,7 +215,11 @@ void RiccatiQp::SolveLq() {
     z.dw.tail<kQpInputSize>() += z.kff;
     if (k < N_) {
       Eigen::Matrix<double, kQpStateSize, 1> next = s.A * x;
-      next.noalias() += s.B * z.dw.tail<kQpInputSize>();
+      if (z.single_input) {
+        next += s.B.col(0) * z.dw(kQpStateSize);
+      } else {
+        next.noalias() += s.B * z.dw.tail<kQpInputSize>();
+      }
       x = next;
     }
   }
@@ -246,7 +267,8 @@ double RiccatiQp::StepLength(bool affine, double tau) const {
   return alpha;
 }
 
-QpStatus RiccatiQp::Solve() {
+QpStatus RiccatiQp::Solve(double warm_start_floor) {
+  const bool warm = warm_start_floor > 0.0 && solved_once_;
   double g_scale = 1.0;
   int m = 0;
   for (int k = 0; k <= N_; ++k) {
@@ -256,6 +278,7 @@ QpStatus RiccatiQp::Solve() {
     z.w.setZero();
     z.dt_aff.setZero();
     z.dlambda_aff.setZero();
+    z.single_input = s.B.rightCols<kQpInputSize - 1>().isZero(0.0);
     for (int r = 0; r < kQpMaxRows; ++r) {
       const bool used = r < s.rows;
       if (!used) {
@@ -267,13 +290,23 @@ QpStatus RiccatiQp::Solve() {
       for (int j = 0; j < kQpStageSize; ++j) {
         if (used && s.C(r, j) != 0.0) z.nz[r][z.nnz[r]++] = j;
       }
-      z.t(r) = used ? std::max(s.b(r), 1.0) : 1.0;
-      z.lambda(r) = used ? 1.0 : 0.0;
+      if (!used) {
+        z.t(r) = 1.0;
+        z.lambda(r) = 0.0;
+      } else if (warm && z.rows == s.rows) {
+        z.t(r) = std::max(s.b(r), warm_start_floor);
+        z.lambda(r) = std::max(z.lambda(r), warm_start_floor);
+      } else {
+        z.t(r) = std::max(s.b(r), 1.0);
+        z.lambda(r) = 1.0;
+      }
     }
+    z.rows = s.rows;
     m += s.rows;
   }
   const double tol = options_.tolerance;
   iterations_ = 0;
+  solved_once_ = true;
   for (int it = 0;; ++it) {
     double rd = 0.0, rp = 0.0, tl = 0.0;
     Residuals(&rd, &rp, &tl);

@@ -72,7 +72,16 @@ class RiccatiQp {
   /// Solves the QP in the stages; the solution is in w(), lambda(), pi().
   /// kMaxIterations (iteration budget, or the Newton system lost definiteness near the end)
   /// leaves the last interior iterate, which is strictly feasible for the inequalities.
-  QpStatus Solve();
+  ///
+  /// `warm_start_floor` > 0 starts from the previous solve's multipliers and, as slacks, the new
+  /// right-hand sides b, both floored at it (for a sequence of nearby QPs, e.g. SQP iterations:
+  /// the previous t ≈ the new b after a full step); stages whose row count changed start cold.
+  /// 0 (the default) starts cold from t = max(b, 1), λ = 1.
+  QpStatus Solve(double warm_start_floor = 0.0);
+
+  /// Sets the starting multiplier of row r of stage k for the next Solve(floor > 0) (rows of
+  /// the stage as they are when Solve() is called).
+  void SetMultiplierGuess(int k, int r, double lambda);
 
   const QpStage::StageVector& w(int k) const { return work_[k].w; }
   /// Multiplier of row r of stage k (≥ 0).
@@ -92,6 +101,8 @@ class RiccatiQp {
     Eigen::Matrix<double, kQpStateSize, kQpStateSize> P;
     Eigen::Matrix<double, kQpInputSize, kQpStateSize> K;
     Eigen::Matrix<double, kQpInputSize, 1> kff;
+    bool single_input = false;              // B has only its first column non-zero
+    int rows = -1;                          // row count of the last solve
     int nnz[kQpMaxRows];                    // non-zeros of each row of C ...
     int nz[kQpMaxRows][kQpStageSize];       // ... and their columns
     Eigen::Matrix<double, kQpInputSize, kQpInputSize> L;  // Cholesky factor of H̃_vv + BᵀP′B
@@ -110,6 +121,7 @@ class RiccatiQp {
   std::vector<QpStage> stages_;
   std::vector<Work> work_;
   int iterations_ = 0;
+  bool solved_once_ = false;
 };
 
 }  // namespace clearance

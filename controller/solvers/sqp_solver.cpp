@@ -85,6 +85,8 @@ void SqpSolver::BuildQp(const MpcProblem& p, const double* u) {
     q.H.setZero();
     q.g.setZero();
     q.rows = 0;
+    StageData& dm = stages_[k];
+    std::fill(std::begin(dm.lambda_guess), std::end(dm.lambda_guess), 0.0);
     if (!terminal) {
       q.A = d.A;
       q.B.setZero();
@@ -118,6 +120,13 @@ void SqpSolver::BuildQp(const MpcProblem& p, const double* u) {
     q.H(kE, kE) = 2.0 * w.slack_quadratic;
     q.g(kE) = w.slack_linear + 2.0 * w.slack_quadratic * d.slack;
     {
+      // Multiplier estimates from stationarity in ε at ε*: the violated side of the tube takes
+      // the marginal slack cost, otherwise the row ε ≥ 0 does.
+      const double marginal = w.slack_linear + 2.0 * w.slack_quadratic * d.slack;
+      const bool above = d.slack > 0.0 && d.e > stage.e_lat_max, below = d.slack > 0.0 && !above;
+      dm.lambda_guess[q.rows] = above ? marginal : 0.0;
+      dm.lambda_guess[q.rows + 1] = below ? marginal : 0.0;
+      dm.lambda_guess[q.rows + 2] = d.slack > 0.0 ? 0.0 : marginal;
       StageRow c = ge;
       c(kE) = -1.0;
       q.AddRow(c, stage.e_lat_max + d.slack - d.e);
@@ -134,16 +143,20 @@ void SqpSolver::BuildQp(const MpcProblem& p, const double* u) {
       q.g(kS) = 2.0 * p.biasing.alpha * (d.s - st);
       const double mu = 2.0 * p.biasing.alpha * (st - d.s);  // multiplier of the binding row
       double binding_gap = INFINITY, binding_f2 = 0.0;
+      int binding_row = -1;
       auto add = [&](const SideObject& o, double sign) {
         const double dist = o.d_ref + sign * d.e;
         const double bound = o.safety.Value(dist, st) + o.s_lon;
         StageRow c = -sign * o.safety.Derivative(dist, st) * ge;
         c(kS) = 1.0;
-        q.AddRow(c, bound - d.s);
         if (bound - d.s < binding_gap) {
           binding_gap = bound - d.s;
           binding_f2 = o.safety.SecondDerivative(dist, st);
+          if (binding_row >= 0) dm.lambda_guess[binding_row] = 0.0;
+          binding_row = q.rows;
+          dm.lambda_guess[binding_row] = std::max(mu, 0.0);
         }
+        q.AddRow(c, bound - d.s);
       };
       if (stage.left) add(*stage.left, -1.0);
       if (stage.right) add(*stage.right, +1.0);
@@ -164,6 +177,7 @@ Solver::BackendResult SqpSolver::DoSolve(const MpcProblem& problem, const Decisi
       (mode_ == SqpMode::kRealTimeIteration && warm_started()) ? 1 : options_.max_iterations;
   constexpr double kArmijo = 1e-4;
   constexpr double kMinStep = 1e-10;
+  constexpr double kQpWarmStartFloor = 1e-4;
 
   BackendResult out;
   out.status = SolverStatus::kMaxIterations;
@@ -173,7 +187,15 @@ Solver::BackendResult SqpSolver::DoSolve(const MpcProblem& problem, const Decisi
     double viol = 0.0;
     double phi = Evaluate(problem, u_.data(), true, rho, &viol);
     BuildQp(problem, u_.data());
-    const QpStatus qs = qp_.Solve();
+    // From a warm start, the first QP starts from multiplier estimates of the iterate (DoSolve
+    // keeps no state between calls); from a cold start, at t = max(b, 1), λ = 1. Later QPs
+    // start from the previous QP's multipliers.
+    if (it == 0 && warm_started()) {
+      for (int k = 0; k <= N; ++k) {
+        for (int r = 0; r < qp_.stage(k).rows; ++r) qp_.SetMultiplierGuess(k, r, stages_[k].lambda_guess[r]);
+      }
+    }
+    const QpStatus qs = qp_.Solve(it == 0 && !warm_started() ? 0.0 : kQpWarmStartFloor);
     qp_iterations_ += qp_.iterations();
     if (qs == QpStatus::kFailed) {
       out.status = it == 0 ? SolverStatus::kFailed : SolverStatus::kMaxIterations;

@@ -49,6 +49,7 @@ class SqpSolver final : public Solver {
     double e = 0.0;      // lateral error
     double slack = 0.0;  // ε*(u)
     double s = 0.0;      // s*(u)
+    double lambda_guess[kQpMaxRows] = {};  // multiplier estimates of the QP rows (see BuildQp)
   };
 
   void Setup(int N);
