@@ -69,7 +69,6 @@ void PlannerSettings::Validate(const std::string& where) const {
 }
 
 struct Planner::Impl {
-  const RoadModel& road;
   PlannerSettings settings;
   EgoFootprint ego;
   Horizon horizon;
@@ -81,7 +80,7 @@ struct Planner::Impl {
 
   Impl(const RoadModel& r, const std::vector<std::string>& route, const PlannerSettings& s,
        const EgoFootprint& e, const Horizon& h)
-      : road(r), settings(s), ego(e), horizon(h), path(r, route, s.path), centreline(path.Centreline()) {
+      : settings(s), ego(e), horizon(h), path(r, route, s.path), centreline(path.Centreline()) {
     const auto& smp = path.samples();
     const int n = static_cast<int>(smp.size());
     v_path.resize(n);

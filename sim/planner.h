@@ -79,7 +79,8 @@ struct PlannerOutput {
 
 class Planner {
  public:
-  /// `route` are SUMO edge ids; InputError if a route edge is missing or not drivable, the
+  /// `route` are SUMO edge ids. The road model is read here only (the planner keeps its own
+  /// copy of what it needs). InputError if a route edge is missing or not drivable, the
   /// settings are invalid or the horizon/footprint are degenerate.
   Planner(const RoadModel& road, std::vector<std::string> route, const PlannerSettings& settings,
           const EgoFootprint& ego, const Horizon& horizon);
