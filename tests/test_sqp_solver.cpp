@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "receding_horizon_controller.h"
+#include "solvers/initial_guess.h"
 #include "solvers/riccati_qp.h"
 #include "solvers/sqp_solver.h"
 #include "test_helpers.h"
@@ -256,13 +257,15 @@ TEST_CASE("SQP-RTI: one iteration per warm-started call, converging over repeate
   CHECK(r.status == SolverStatus::kConverged);
 }
 
-TEST_CASE("SQP-RTI without a warm start iterates to convergence") {
+TEST_CASE("SQP-RTI makes one iteration from a cold start too - and improves on the guess") {
   const MpcProblem p = LoadProblemFile(DataPath("left_pedestrian_biasing.json"));
   const SolverResult a = MakeSolver("sqp-rti")->Solve(p);
-  const SolverResult b = MakeSolver("sqp")->Solve(p);
-  CHECK(a.status == SolverStatus::kConverged);
-  CHECK(a.cost == b.cost);
-  CHECK(a.z.u == b.z.u);
+  INFO(a.Report());
+  CHECK(a.iterations == 1);
+  CHECK(a.status == SolverStatus::kMaxIterations);
+  CHECK(a.Usable(1e-6));
+  const DecisionVariables guess = CompleteDecisionVariables(p, FeedbackInitialGuess(p));
+  CHECK(a.cost < EvaluateCost(p, guess));
 }
 
 TEST_CASE("SQP is deterministic and reuses its buffers across problem sizes") {

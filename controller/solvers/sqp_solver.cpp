@@ -173,8 +173,7 @@ Solver::BackendResult SqpSolver::DoSolve(const MpcProblem& problem, const Decisi
   const int N = problem.N();
   Setup(N);
   for (int k = 0; k < N; ++k) u_[k] = initial.u(k);
-  const int max_iterations =
-      (mode_ == SqpMode::kRealTimeIteration && warm_started()) ? 1 : options_.max_iterations;
+  const int max_iterations = mode_ == SqpMode::kRealTimeIteration ? 1 : options_.max_iterations;
   constexpr double kArmijo = 1e-4;
   constexpr double kMinStep = 1e-10;
   constexpr double kQpWarmStartFloor = 1e-4;

@@ -14,9 +14,10 @@
 //     φ(u) = J(u, s*(u), ε*(u)) + ρ Σ_k max(0, κ-bound violation), ρ > ‖λ_κ‖∞.
 // It stops when the predicted decrease −Dφ falls below tolerance·(1 + φ).
 //
-// Real-time iteration (mode kRealTimeIteration, ACADO's RTI): when Solve() is given a warm start
-// (the shifted previous solution), exactly one SQP iteration is made per call; the receding
-// horizon spreads the iterations over the control steps. A cold start iterates to convergence.
+// Real-time iteration (mode kRealTimeIteration, ACADO's RTI): exactly one SQP iteration per call,
+// from the warm start (the shifted previous solution) or, without one, from the feedback guess;
+// the receding horizon spreads the iterations over the control steps. Its status is kConverged
+// only when that iteration's convergence test passed, kMaxIterations otherwise.
 //
 // All buffers are sized on the first solve of a given N; later solves do not allocate in the
 // backend (Solve()'s result vectors are the only per-call allocations).
