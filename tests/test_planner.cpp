@@ -364,6 +364,12 @@ TEST_CASE("planner: closed loop through the L-junction to the route end") {
     remaining = out.route_remaining;
     if (remaining <= 0.0) break;
     for (const Stage& st : out.stages) REQUIRE(std::abs(st.ref.kappa) <= 0.2 + 1e-12);
+    // Curves are taken at v ≤ sqrt(a_lat/|κ|), braked for in advance at no more than max_decel.
+    const double kap = std::abs(planner.path().At(out.s).kappa);
+    if (kap > 1e-3) REQUIRE(out.speed_command <= 1.01 * std::sqrt(2.0 / kap));
+    // (the profile v(s) = sqrt(v_c² + 2b·Δs) sampled in time overshoots b·Ts by ≈ (b·Ts)²/2v: 5%)
+    REQUIRE(v - out.speed_command <= 1.05 * 3.0 * kHorizon.Ts);
+    REQUIRE(out.speed_command <= 8.0 + 1e-12);
     // Perfect tracking: the next pose is stage 1; the reference moves by v·Ts without jumps.
     const ReferencePose next = out.stages[1].ref;
     REQUIRE(std::hypot(next.x - pose.x, next.y - pose.y) == Approx(out.speed_command * kHorizon.Ts).margin(0.01));
