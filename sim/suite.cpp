@@ -526,6 +526,7 @@ SuiteRunSummary RunSuite(const SuiteConfig& suite, const SuiteRunOptions& option
 
   std::vector<Running> running;
   size_t next = 0;
+  auto last_redraw = std::chrono::steady_clock::now();
   progress(false);
   while (next < jobs.size() || !running.empty()) {
     while (next < jobs.size() && static_cast<int>(running.size()) < options.jobs) {
@@ -591,12 +592,9 @@ SuiteRunSummary RunSuite(const SuiteConfig& suite, const SuiteRunOptions& option
       it = running.erase(it);
     }
     if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    if (tty && !reaped) {
-      static auto last = std::chrono::steady_clock::now();
-      if (std::chrono::steady_clock::now() - last > std::chrono::seconds(1)) {
-        last = std::chrono::steady_clock::now();
-        progress(false);
-      }
+    if (tty && !reaped && std::chrono::steady_clock::now() - last_redraw > std::chrono::seconds(1)) {
+      last_redraw = std::chrono::steady_clock::now();
+      progress(false);  // keep the elapsed time ticking on a terminal
     }
   }
   progress(true);

@@ -224,13 +224,20 @@ std::string RenderRunSvg(const RunRecord& record, const RunMetrics& metrics, con
     s += fmt::format("<polygon class=\"agent\" data-agent=\"{}\" points=\"{}\" fill=\"{}\" stroke=\"#000000\" "
                      "stroke-width=\"0.8\"/>\n",
                      XmlEscape(p.agent), Points(v, {c.begin(), c.end()}), ClassColour(p.object_class));
-    // Label beyond the agent, on its side of the ego.
+    // A ring keeps small agents (pedestrians are a few pixels) visible; the label sits beyond
+    // it on the agent's side of the ego, in pixels so it never covers the footprint.
+    const double ring = std::max(7.0, 0.5 * std::hypot(p.agent_box.length, p.agent_box.width) * v.scale + 3.0);
+    s += fmt::format("<circle class=\"agent-marker\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\" fill=\"none\" stroke=\"{}\" "
+                     "stroke-width=\"1.5\"/>\n",
+                     v.X(p.agent_box.x), v.Y(p.agent_box.y), ring, ClassColour(p.object_class));
     const double sign = p.side == Side::kLeft ? 1.0 : -1.0;
-    const Point n(-std::sin(st.ego(kTheta)), std::cos(st.ego(kTheta)));
-    const Point at = Point(p.agent_box.x, p.agent_box.y) + sign * (0.5 * p.agent_box.width + 1.2) * n;
-    s += fmt::format("<text class=\"agent-label\" x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\" font-size=\"11\" "
+    const double nx = -std::sin(st.ego(kTheta)) * sign, ny = std::cos(st.ego(kTheta)) * sign;  // world
+    const double lx = v.X(p.agent_box.x) + nx * (ring + 8.0), ly = v.Y(p.agent_box.y) - ny * (ring + 8.0);
+    const char* anchor = nx > 0.5 ? "start" : nx < -0.5 ? "end" : "middle";
+    const double baseline = ly + (ny < -0.5 ? 10.0 : ny > 0.5 ? 0.0 : 4.0);
+    s += fmt::format("<text class=\"agent-label\" x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"{}\" font-size=\"11\" "
                      "fill=\"#000000\" stroke=\"#ffffff\" stroke-width=\"3\" paint-order=\"stroke\">{} {} {:.2f} m</text>\n",
-                     v.X(at.x()), v.Y(at.y()), XmlEscape(p.agent), ToString(p.object_class), p.clearance);
+                     lx, baseline, anchor, XmlEscape(p.agent), ToString(p.object_class), p.clearance);
   }
   s += "</g>\n";
 
