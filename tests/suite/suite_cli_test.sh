@@ -25,6 +25,14 @@ for f in summary.json clearance_nominal.csv clearance_biasing.csv histogram.svg;
 done
 for f in report.md timing.json histogram.png; do [ -s "$WORK/all/$f" ] || fail "$f missing"; done
 grep -q '| nominal | all |' "$WORK/all/report.md" || fail "report.md has no clearance table"
+# The paper's claim on the CI suite: biasing raises the mean and the minimum passing clearance.
+python3 - "$WORK/all/summary.json" <<'PY' || fail "biasing did not increase the clearance"
+import json, sys
+v = json.load(open(sys.argv[1]))["variants"]
+n, b = v["nominal"]["clearance"], v["biasing"]["clearance"]
+print(f"clearance nominal mean {n['mean']:.3f} min {n['min']:.3f}; biasing mean {b['mean']:.3f} min {b['min']:.3f}")
+sys.exit(0 if n["passes"] > 0 and b["mean"] > n["mean"] + 0.1 and b["min"] > n["min"] else 1)
+PY
 # `clearance report` rebuilds the same deterministic files in place.
 cp "$WORK/all/summary.json" "$WORK/summary.before"
 "$CLEARANCE" report "$WORK/all"
