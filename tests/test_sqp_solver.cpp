@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
 #include <Eigen/Dense>
 #include <fmt/format.h>
 
@@ -219,6 +221,23 @@ TEST_CASE("SQP agrees with IPOPT and NLopt on the example problems") {
   const MpcProblem p = LoadProblemFile(DataPath(file));
   const SolverResult sqp = MakeSolver("sqp")->Solve(p);
   CheckAgainstBest(sqp, {MakeSolver("ipopt")->Solve(p), MakeSolver("nlopt")->Solve(p)});
+}
+
+TEST_CASE("SQP agrees with IPOPT on the golden problems of the scipy oracle") {
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(DataPath("golden"))) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() == ".json" && name.find(".expected.") == std::string::npos) {
+      files.push_back(entry.path().string());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  REQUIRE(files.size() >= 10);
+  for (const std::string& file : files) {
+    CAPTURE(file);
+    const MpcProblem p = LoadProblemFile(file);
+    CheckAgainstBest(MakeSolver("sqp")->Solve(p), {MakeSolver("ipopt")->Solve(p)});
+  }
 }
 
 TEST_CASE("SQP agrees with IPOPT on random straight, curved and S-shaped instances") {
