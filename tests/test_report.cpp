@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -27,8 +29,19 @@ std::string Read(const fs::path& p) {
   return ss.str();
 }
 
+// Scratch directories, removed when the test program exits.
+struct ScratchDirs {
+  std::vector<fs::path> dirs;
+  ~ScratchDirs() {
+    std::error_code ec;
+    for (const fs::path& d : dirs) fs::remove_all(d, ec);
+  }
+};
+
 fs::path Scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("clearance_test_report_" + name);
+  static ScratchDirs scratch;
+  const fs::path d = fs::temp_directory_path() / (fmt::format("clearance_test_report_{}_{}", ::getpid(), name));
+  scratch.dirs.push_back(d);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -4,7 +4,10 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "input_error.h"
@@ -54,7 +57,7 @@ std::string Read(const fs::path& p) {
 }
 
 fs::path Scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("clearance_test_run_outputs_" + name);
+  const fs::path d = fs::temp_directory_path() / (fmt::format("clearance_test_run_outputs_{}_{}", ::getpid(), name));
   fs::remove_all(d);
   return d;
 }

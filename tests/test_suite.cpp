@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -32,8 +34,19 @@ std::string Read(const fs::path& p) {
   return ss.str();
 }
 
+// Scratch directories, removed when the test program exits.
+struct ScratchDirs {
+  std::vector<fs::path> dirs;
+  ~ScratchDirs() {
+    std::error_code ec;
+    for (const fs::path& d : dirs) fs::remove_all(d, ec);
+  }
+};
+
 fs::path Scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("clearance_test_suite_" + name);
+  static ScratchDirs scratch;
+  const fs::path d = fs::temp_directory_path() / (fmt::format("clearance_test_suite_{}_{}", ::getpid(), name));
+  scratch.dirs.push_back(d);
   fs::remove_all(d);
   return d;
 }

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <vector>
 
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
@@ -212,10 +214,11 @@ TEST_CASE("figure helpers: nice steps, escaping, settings validation") {
   bad.box_interval = 0.0;
   CHECK_THROWS_AS(bad.Validate("x"), InputError);
   const RunRecord r = Street();
-  const std::filesystem::path p = std::filesystem::temp_directory_path() / "clearance_test_svg_figure.svg";
+  const std::filesystem::path p = std::filesystem::temp_directory_path() / fmt::format("clearance_test_svg_figure_{}.svg", ::getpid());
   WriteRunSvg(p.string(), r, ComputeMetrics(r));
   std::ifstream f(p);
   std::stringstream ss;
   ss << f.rdbuf();
   CHECK(ss.str() == RenderRunSvg(r, ComputeMetrics(r)));
+  std::filesystem::remove(p);
 }
