@@ -472,11 +472,12 @@ SuiteRunSummary RunSuite(const SuiteConfig& suite, const SuiteRunOptions& option
   fs::create_directories(dir / "shards", ec);
   if (ec) throw InputError(fmt::format("{}: cannot create suite directory: {}", dir.string(), ec.message()));
   // Manifests of another sharding of an earlier suite run in this directory would not merge.
+  const std::string ours = fmt::format("_of_{}.json", options.shard.count);
   for (const auto& e : fs::directory_iterator(dir / "shards")) {
     const std::string f = e.path().filename().string();
-    if (f.size() > 5 && f.find(fmt::format("_of_{}.json", options.shard.count)) == std::string::npos) {
-      fs::remove(e.path(), ec);
-    }
+    const size_t of = f.find("_of_");
+    const bool manifest = of != std::string::npos && f.size() > 5 && f.compare(f.size() - 5, 5, ".json") == 0;
+    if (manifest && f.compare(of, std::string::npos, ours) != 0) fs::remove(e.path(), ec);
   }
 
   std::vector<Job> jobs;

@@ -258,6 +258,12 @@ variations:
     CAPTURE(f);
     CHECK(Read(all / f) == Read(merged / f));
   }
+  // Re-running unsharded into a shard's directory replaces the old sharding's manifests.
+  o.out = a.string();
+  o.shard = {0, 1};
+  RunSuite(suite, o);
+  CHECK_FALSE(fs::exists(ManifestPath(a.string(), 0, 2)));
+  CHECK(Read(all / "summary.json") == Read(a / "summary.json"));
 }
 
 TEST_CASE("a run over its time limit is killed and recorded") {
