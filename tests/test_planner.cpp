@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 
 #include "input_error.h"
@@ -35,6 +37,21 @@ PlannerInput At(double x, double y, double theta, double speed, std::vector<Trac
 // Tube bound on the kerb side and on the centre side, as magnitudes (positive toward that side).
 double KerbBound(const Stage& st, double kerb_sign) { return kerb_sign > 0 ? st.e_lat_max : -st.e_lat_min; }
 double CentreBound(const Stage& st, double kerb_sign) { return kerb_sign > 0 ? -st.e_lat_min : st.e_lat_max; }
+
+// A per-process scratch directory (parallel test runs and build trees do not collide), removed
+// when the test case ends.
+struct ScratchDir {
+  std::filesystem::path path;
+  explicit ScratchDir(const std::string& name)
+      : path(std::filesystem::temp_directory_path() /
+             ("clearance_planner_" + name + "_" + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(path);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+};
 
 void CheckTubeOrdered(const PlannerOutput& out) {
   REQUIRE(out.stages.size() == static_cast<size_t>(kHorizon.N + 1));
@@ -387,9 +404,8 @@ TEST_CASE("planner: a netgenerate grid through SUMO's road model, either traffic
   const bool lefthand = GENERATE(true, false);
   CAPTURE(lefthand);
   // A real network: SUMO's own lane shapes, internal lanes, 1.0 m bike lanes (netgenerate's default).
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / (lefthand ? "clearance_planner_lht" : "clearance_planner_rht");
-  std::filesystem::create_directories(dir);
+  const ScratchDir scratch(lefthand ? "grid_lht" : "grid_rht");
+  const std::filesystem::path& dir = scratch.path;
   const std::string net = (dir / "grid.net.xml").string();
   const std::string cmd = std::string("SUMO_HOME=/usr/share/sumo netgenerate --grid --grid.number 3 --grid.length 80 ") +
                           (lefthand ? "--lefthand " : "") +
@@ -465,9 +481,8 @@ TEST_CASE("planner: a netgenerate grid through SUMO's road model, either traffic
 TEST_CASE("planner: a netconvert street with odd widths, two lanes one way and a bent edge", "[sumo]") {
   const bool lefthand = GENERATE(true, false);
   CAPTURE(lefthand);
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / (lefthand ? "clearance_planner_nc_lht" : "clearance_planner_nc_rht");
-  std::filesystem::create_directories(dir);
+  const ScratchDir scratch(lefthand ? "street_lht" : "street_rht");
+  const std::filesystem::path& dir = scratch.path;
   std::ofstream(dir / "n.nod.xml") << R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="100" y="0"/>
     <node id="C" x="100" y="120"/></nodes>)";
   // Mirrored for right-hand traffic so that the turn at B is toward the kerb either way.
