@@ -9,9 +9,10 @@
 // of sequences. Without --problems, built-in sequences are generated in-process: a closed loop
 // of the controller (converged SQP) around a kinematic plant on a straight, a curved and an
 // S-shaped reference with parked cars, pedestrians, cyclists and oncoming traffic
-// (--write-problems saves them). Each sequence is replayed in order, every solve warm-started
-// from the previous step's solution shifted by one stage (ShiftedWarmStart), as in the loop.
-// "nominal" is every problem with biasing disabled, "biasing" with it enabled.
+// (--write-problems saves them), once with biasing disabled ("nominal") and once enabled
+// ("biasing"). Each sequence is replayed in order, every solve warm-started from the previous
+// step's solution shifted by one stage (ShiftedWarmStart), as in the loop. A recorded sequence
+// counts as "biasing" when its first problem has biasing enabled.
 //
 // Wall times are measured here and only here; they go to stdout and to --out, never into a
 // file that must be deterministic.
@@ -41,6 +42,7 @@ namespace fs = std::filesystem;
 struct Sequence {
   std::string name;
   std::vector<MpcProblem> problems;
+  bool biasing() const { return !problems.empty() && problems.front().biasing.enabled; }
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -160,19 +162,19 @@ MpcProblem ProblemAt(const Scenario& sc, const Path& path, const State& x, doubl
 }
 
 // Closed loop: converged SQP, first input applied to the plant for one step, `steps` steps.
-Sequence RunScenario(const Scenario& sc, int steps) {
+Sequence RunScenario(const Scenario& sc, int steps, bool biasing) {
   const Path path(sc.length, sc.curvature);
   RecedingHorizonController controller(MakeSolver("sqp"));
   const ReferencePose r0 = path.At(0.0);
   State x;
   x << r0.x - sc.x0_offset * std::sin(r0.theta), r0.y + sc.x0_offset * std::cos(r0.theta), r0.theta, r0.kappa,
       r0.kappa;
-  Sequence seq{sc.name, {}};
+  Sequence seq{sc.name + (biasing ? "_biasing" : "_nominal"), {}};
   double s_ego = 0.0;
   const double Ts = Horizon{}.Ts;
   for (int t = 0; t < steps; ++t) {
     s_ego = path.Project(x(kX), x(kY), s_ego);
-    MpcProblem p = ProblemAt(sc, path, x, s_ego, t * Ts, true);
+    MpcProblem p = ProblemAt(sc, path, x, s_ego, t * Ts, biasing);
     const ControlOutput out = controller.Step(p);
     x = IntegratePlant(x, out.u, sc.speed, p.vehicle.tau, Ts);
     seq.problems.push_back(std::move(p));
@@ -227,13 +229,12 @@ struct Run {
 // `repeat` > 1 solves each problem that many times from the same warm start (the result is
 // identical: the backends are deterministic) and keeps the shortest time, to filter out
 // preemption by other processes on a shared machine.
-Run Replay(const std::string& solver_name, const std::vector<Sequence>& sequences, bool biasing, int repeat) {
+Run Replay(const std::string& solver_name, const std::vector<const Sequence*>& sequences, int repeat) {
   auto solver = MakeSolver(solver_name);
   Run run;
-  for (const Sequence& seq : sequences) {
+  for (const Sequence* seq : sequences) {
     std::optional<DecisionVariables> warm;
-    for (MpcProblem p : seq.problems) {
-      p.biasing.enabled = biasing;
+    for (const MpcProblem& p : seq->problems) {
       if (warm && warm->u.size() != p.N()) warm.reset();
       SolverResult r = solver->Solve(p, warm ? &*warm : nullptr);
       double seconds = r.solve_time;
@@ -289,7 +290,9 @@ void AddBenchCommand(CLI::App& app, Runner* run) {
       if (!opt->problems.empty()) {
         sequences = LoadSequences(opt->problems);
       } else {
-        for (const Scenario& sc : BuiltInScenarios()) sequences.push_back(RunScenario(sc, opt->steps));
+        for (const Scenario& sc : BuiltInScenarios()) {
+          for (const bool biasing : {false, true}) sequences.push_back(RunScenario(sc, opt->steps, biasing));
+        }
       }
       if (!opt->write_problems.empty()) {
         for (const Sequence& seq : sequences) {
@@ -300,16 +303,22 @@ void AddBenchCommand(CLI::App& app, Runner* run) {
           }
         }
       }
-      size_t count = 0;
-      for (const Sequence& seq : sequences) count += seq.problems.size();
-      std::cerr << fmt::format("{} sequences, {} problems\n", sequences.size(), count);
+      std::cerr << fmt::format("{} sequences\n", sequences.size());
 
       nlohmann::json rows = nlohmann::json::array();
       fmt::print("{:<9} {:<8} {:>8} {:>9} {:>9} {:>9} {:>7} {:>11} {:>10} {:>6}\n", "solver", "variant", "problems",
                  "mean_ms", "p99_ms", "max_ms", "iters", "cost_gap", "violation", "fails");
       for (const bool biasing : {false, true}) {
+        std::vector<const Sequence*> selected;
+        size_t count = 0;
+        for (const Sequence& seq : sequences) {
+          if (seq.biasing() != biasing) continue;
+          selected.push_back(&seq);
+          count += seq.problems.size();
+        }
+        if (count == 0) continue;
         std::map<std::string, Run> runs;
-        for (const std::string& name : opt->solvers) runs[name] = Replay(name, sequences, biasing, opt->repeat);
+        for (const std::string& name : opt->solvers) runs[name] = Replay(name, selected, opt->repeat);
         // The converged reference: per problem, the best cost of any backend that converged
         // (real-time iteration excluded: its per-step iterate is not meant to be converged).
         std::vector<double> best(count, INFINITY);

@@ -176,7 +176,11 @@ Solver::BackendResult SqpSolver::DoSolve(const MpcProblem& problem, const Decisi
   const int max_iterations = mode_ == SqpMode::kRealTimeIteration ? 1 : options_.max_iterations;
   constexpr double kArmijo = 1e-4;
   constexpr double kMinStep = 1e-10;
+  // Floors of the interior-point warm start (RiccatiQp::Solve): tight between SQP iterations,
+  // looser for the first QP of a warm-started call, whose multipliers are only estimates and
+  // whose iterate may be far from the new optimum (measured on the bench sequences).
   constexpr double kQpWarmStartFloor = 1e-4;
+  constexpr double kQpFirstFloor = 1e-2;
 
   BackendResult out;
   out.status = SolverStatus::kMaxIterations;
@@ -194,7 +198,7 @@ Solver::BackendResult SqpSolver::DoSolve(const MpcProblem& problem, const Decisi
         for (int r = 0; r < qp_.stage(k).rows; ++r) qp_.SetMultiplierGuess(k, r, stages_[k].lambda_guess[r]);
       }
     }
-    const QpStatus qs = qp_.Solve(it == 0 && !warm_started() ? 0.0 : kQpWarmStartFloor);
+    const QpStatus qs = qp_.Solve(it > 0 ? kQpWarmStartFloor : warm_started() ? kQpFirstFloor : 0.0);
     qp_iterations_ += qp_.iterations();
     if (qs == QpStatus::kFailed) {
       out.status = it == 0 ? SolverStatus::kFailed : SolverStatus::kMaxIterations;
