@@ -19,6 +19,7 @@
 #include "input_error.h"
 #include "report.h"
 #include "run_outputs.h"
+#include "solvers/solver.h"
 #include "suite.h"
 
 namespace clearance::cli {
@@ -66,7 +67,8 @@ void AddSuiteCommand(CLI::App& app, Runner* run) {
   cmd->add_option("-j,--jobs", opt->jobs, "Parallel runs (default: the number of cores; 1 per Slurm task)");
   cmd->add_option("--shard", opt->shard, "Run only the deterministic slice I of N (scenario index mod N == I)")
       ->capture_default_str();
-  cmd->add_option("--solver", opt->solver, "MPC backend for every run (default: each scenario's)");
+  cmd->add_option("--solver", opt->solver, "MPC backend for every run (default: each scenario's)")
+      ->check(CLI::IsMember(SolverNames()));
   cmd->add_option("--timeout", opt->timeout, "Kill a run after this many seconds of wall time (0: never)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--slurm", opt->slurm, "Submit as a Slurm job array (sbatch --wait), then merge the report");
