@@ -349,12 +349,15 @@ class MpcTnlp final : public Ipopt::TNLP {
 
 }  // namespace
 
-IpoptSolver::IpoptSolver(const SolverOptions& options) : options_(options) { options_.Validate(); }
+struct IpoptSolver::Application {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  bool initialized = false;
+};
 
-Solver::BackendResult IpoptSolver::DoSolve(const MpcProblem& problem, const DecisionVariables& initial) {
-  BackendResult out;
-  Ipopt::SmartPtr<MpcTnlp> nlp = new MpcTnlp(problem, initial);
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+IpoptSolver::IpoptSolver(const SolverOptions& options) : options_(options), app_(std::make_unique<Application>()) {
+  options_.Validate();
+  Ipopt::SmartPtr<Ipopt::IpoptApplication>& app = app_->app;
+  app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetIntegerValue("max_iter", options_.max_iterations);
@@ -362,10 +365,20 @@ Solver::BackendResult IpoptSolver::DoSolve(const MpcProblem& problem, const Deci
   app->Options()->SetNumericValue("constr_viol_tol", 1e-9);
   app->Options()->SetStringValue("hessian_approximation", "exact");
   app->Options()->SetStringValue("mu_strategy", "adaptive");
-  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+  app->Options()->SetIntegerValue("mumps_mem_percent", 100);
+  app_->initialized = app->Initialize() == Ipopt::Solve_Succeeded;
+}
+
+IpoptSolver::~IpoptSolver() = default;
+
+Solver::BackendResult IpoptSolver::DoSolve(const MpcProblem& problem, const DecisionVariables& initial) {
+  BackendResult out;
+  if (!app_->initialized) {
     out.message = "ipopt: initialization failed";
     return out;
   }
+  Ipopt::SmartPtr<MpcTnlp> nlp = new MpcTnlp(problem, initial);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication>& app = app_->app;
   const Ipopt::ApplicationReturnStatus code = app->OptimizeTNLP(nlp);
   out.iterations = IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
   out.u = nlp->u_out;

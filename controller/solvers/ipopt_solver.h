@@ -16,14 +16,19 @@ namespace clearance {
 
 class IpoptSolver final : public Solver {
  public:
+  /// Creates and initializes the IPOPT application once (its set-up costs ~25 ms, which
+  /// would otherwise dominate every solve).
   explicit IpoptSolver(const SolverOptions& options = {});
+  ~IpoptSolver() override;
   std::string Name() const override { return "ipopt"; }
 
  protected:
   BackendResult DoSolve(const MpcProblem& problem, const DecisionVariables& initial) override;
 
  private:
+  struct Application;
   SolverOptions options_;
+  std::unique_ptr<Application> app_;
 };
 
 /// Second derivatives of one RK4 step (FORMULATION.md model) contracted with a multiplier:
