@@ -25,6 +25,11 @@ add_test(NAME cli_solve COMMAND ${CMAKE_COMMAND}
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_solve
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_solve_test.cmake)
 
+# The command-line contract of `clearance bench` (built-in sequences, recording, replay, bad input).
+add_test(NAME cli_bench COMMAND ${CMAKE_COMMAND}
+  -DCLEARANCE=$<TARGET_FILE:clearance> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_bench
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bench_test.cmake)
+
 # Harness tests (metrics, outputs, figures, reports): no SUMO needed.
 add_executable(sim_tests
   test_main.cpp

@@ -1,0 +1,57 @@
+# Runs the real `clearance bench`: built-in sequences (short), their recording, the replay of the
+# recording, and refusal of a bad --problems directory (exit 2, message naming the option).
+# Invoked by CTest with -DCLEARANCE=<binary> -DWORK=<scratch dir>.
+
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+
+execute_process(COMMAND "${CLEARANCE}" bench --steps 3 --solvers sqp sqp-rti --out "${WORK}/built_in.json"
+  --write-problems "${WORK}/problems" OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE code)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "built-in bench: exit ${code}: ${err}")
+endif()
+file(READ "${WORK}/built_in.json" rows)
+string(JSON n LENGTH "${rows}")
+if(NOT n EQUAL 4)
+  message(FATAL_ERROR "built-in bench: expected 4 rows (2 solvers x nominal/biasing), got ${n}: ${rows}")
+endif()
+foreach(i RANGE 3)
+  foreach(key solver biasing problems mean_ms p99_ms max_ms)
+    string(JSON value ERROR_VARIABLE missing GET "${rows}" ${i} ${key})
+    if(missing)
+      message(FATAL_ERROR "row ${i} lacks ${key}: ${rows}")
+    endif()
+  endforeach()
+  string(JSON problems GET "${rows}" ${i} problems)
+  string(JSON failures GET "${rows}" ${i} failures)
+  if(NOT problems EQUAL 9 OR NOT failures EQUAL 0)
+    message(FATAL_ERROR "row ${i}: ${problems} problems, ${failures} failures (expected 9, 0)")
+  endif()
+endforeach()
+string(FIND "${out}" "sqp-rti" pos)
+if(pos EQUAL -1)
+  message(FATAL_ERROR "table lacks sqp-rti: ${out}")
+endif()
+file(GLOB recorded "${WORK}/problems/*/step_*.json")
+list(LENGTH recorded nrec)
+if(NOT nrec EQUAL 18)
+  message(FATAL_ERROR "expected 18 recorded problem files, got ${nrec}")
+endif()
+
+execute_process(COMMAND "${CLEARANCE}" bench --problems "${WORK}/problems" --solvers sqp --out "${WORK}/replay.json"
+  OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE code)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "replay: exit ${code}: ${err}")
+endif()
+file(READ "${WORK}/replay.json" rows)
+string(JSON n LENGTH "${rows}")
+if(NOT n EQUAL 2)
+  message(FATAL_ERROR "replay: expected 2 rows, got ${n}")
+endif()
+
+execute_process(COMMAND "${CLEARANCE}" bench --problems "${WORK}/does_not_exist" --solvers sqp
+  OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE code)
+string(FIND "${err}" "--problems" pos)
+if(NOT code EQUAL 2 OR pos EQUAL -1)
+  message(FATAL_ERROR "bad --problems: exit ${code}, stderr '${err}'")
+endif()
