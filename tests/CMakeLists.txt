@@ -30,6 +30,12 @@ add_test(NAME cli_bench COMMAND ${CMAKE_COMMAND}
   -DCLEARANCE=$<TARGET_FILE:clearance> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_bench
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bench_test.cmake)
 
+# Heap allocations of the SQP backend per solve (malloc interposed: its own executable).
+add_executable(sqp_allocation_tests test_sqp_allocations.cpp)
+target_link_libraries(sqp_allocation_tests PRIVATE clearance_controller Catch2::Catch2)
+target_compile_definitions(sqp_allocation_tests PRIVATE CLEARANCE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+catch_discover_tests(sqp_allocation_tests)
+
 # Harness tests (metrics, outputs, figures, reports): no SUMO needed.
 add_executable(sim_tests
   test_main.cpp
