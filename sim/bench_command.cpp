@@ -1,8 +1,8 @@
 // `clearance bench [--problems DIR] [--out FILE.json] [--solvers NAME...] [--write-problems DIR]`:
 // replays closed-loop problem sequences on every backend and prints the paper's Table I layout,
 // solver × (nominal, biasing) × (mean, p99, max) solve time [ms], with mean iterations and the
-// agreement with the converged reference (the best cost any converged backend reached on the
-// same problem).
+// agreement with the converged reference: the mean and largest relative excess of the cost over
+// the best cost any iterate-to-convergence backend reached on the same problem.
 //
 // A sequence is a directory of problem files (one per control step, in file-name order), as
 // `clearance run --record-problems DIR` writes them; DIR is either one sequence or a directory
@@ -306,8 +306,8 @@ void AddBenchCommand(CLI::App& app, Runner* run) {
       std::cerr << fmt::format("{} sequences\n", sequences.size());
 
       nlohmann::json rows = nlohmann::json::array();
-      fmt::print("{:<9} {:<8} {:>8} {:>9} {:>9} {:>9} {:>7} {:>11} {:>10} {:>6}\n", "solver", "variant", "problems",
-                 "mean_ms", "p99_ms", "max_ms", "iters", "cost_gap", "violation", "fails");
+      fmt::print("{:<9} {:<8} {:>8} {:>9} {:>9} {:>9} {:>7} {:>10} {:>10} {:>10} {:>6}\n", "solver", "variant",
+                 "problems", "mean_ms", "p99_ms", "max_ms", "iters", "mean_gap", "max_gap", "violation", "fails");
       for (const bool biasing : {false, true}) {
         std::vector<const Sequence*> selected;
         size_t count = 0;
@@ -328,17 +328,21 @@ void AddBenchCommand(CLI::App& app, Runner* run) {
         }
         for (const std::string& name : opt->solvers) {
           const Run& r = runs[name];
-          double mean = 0.0, iters = 0.0, gap = 0.0;
+          double mean = 0.0, iters = 0.0, gap = 0.0, mean_gap = 0.0;
           for (size_t i = 0; i < count; ++i) {
             mean += r.ms[i] / count;
             iters += static_cast<double>(r.iterations[i]) / count;
-            if (std::isfinite(best[i])) gap = std::max(gap, (r.cost[i] - best[i]) / std::max(std::abs(best[i]), 1e-9));
+            if (std::isfinite(best[i])) {
+              const double g = (r.cost[i] - best[i]) / std::max(std::abs(best[i]), 1e-9);
+              gap = std::max(gap, g);
+              mean_gap += g / count;
+            }
           }
           const double p99 = Percentile(r.ms, 0.99);
           const double max = *std::max_element(r.ms.begin(), r.ms.end());
           const char* variant = biasing ? "biasing" : "nominal";
-          fmt::print("{:<9} {:<8} {:>8} {:>9.3f} {:>9.3f} {:>9.3f} {:>7.2f} {:>11.2e} {:>10.2e} {:>6}\n", name, variant,
-                     count, mean, p99, max, iters, gap, r.max_violation, r.failures);
+          fmt::print("{:<9} {:<8} {:>8} {:>9.3f} {:>9.3f} {:>9.3f} {:>7.2f} {:>10.2e} {:>10.2e} {:>10.2e} {:>6}\n", name,
+                     variant, count, mean, p99, max, iters, mean_gap, gap, r.max_violation, r.failures);
           rows.push_back({{"solver", name},
                           {"biasing", biasing},
                           {"problems", count},
@@ -346,6 +350,7 @@ void AddBenchCommand(CLI::App& app, Runner* run) {
                           {"p99_ms", p99},
                           {"max_ms", max},
                           {"mean_iterations", iters},
+                          {"mean_relative_cost_gap", mean_gap},
                           {"max_relative_cost_gap", gap},
                           {"max_violation", r.max_violation},
                           {"failures", r.failures}});
