@@ -21,7 +21,10 @@ import math
 import os
 import sys
 
-import numpy as np
+# Single-threaded BLAS: same summation order on every run (results otherwise differ at ~1e-12).
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+import numpy as np  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
