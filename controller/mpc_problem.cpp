@@ -43,6 +43,22 @@ void ValidateSideObject(const SideObject& o, const std::string& where, double s_
   o.safety.Validate(where);
 }
 
+bool FiniteNonNegative(double v) { return std::isfinite(v) && v >= 0.0; }
+
+bool SideObjectValid(const std::optional<SideObject>& o, double s_target) {
+  return !o || (std::isfinite(o->d_ref) && FiniteNonNegative(o->s_lon) && o->s_lon <= s_target &&
+                FiniteNonNegative(o->safety.a) && FiniteNonNegative(o->safety.b));
+}
+
+// The same conditions as the checks below, without building field names: Validate() runs on
+// every solve, and the named checks run only to report a stage that fails this test.
+bool StageValid(const Stage& st, double s_target) {
+  return FiniteNonNegative(st.v) && std::isfinite(st.ref.x) && std::isfinite(st.ref.y) &&
+         std::isfinite(st.ref.theta) && std::isfinite(st.ref.kappa) && std::isfinite(st.e_lat_min) &&
+         std::isfinite(st.e_lat_max) && st.e_lat_min <= st.e_lat_max && SideObjectValid(st.left, s_target) &&
+         SideObjectValid(st.right, s_target);
+}
+
 }  // namespace
 
 void MpcProblem::Validate() const {
@@ -74,6 +90,7 @@ void MpcProblem::Validate() const {
   }
   for (size_t k = 0; k < stages.size(); ++k) {
     const Stage& st = stages[k];
+    if (StageValid(st, biasing.s_target)) continue;
     const std::string where = fmt::format("stages[{}]", k);
     RequireNonNegative(st.v, where + ".v");
     RequireFinite(st.ref.x, where + ".ref[0]");

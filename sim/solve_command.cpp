@@ -13,7 +13,7 @@ namespace clearance::cli {
 void AddSolveCommand(CLI::App& app, Runner* run) {
   struct Options {
     std::string problem;
-    std::string solver = "nlopt";
+    std::string solver = SolverNames().front();
     int max_iterations = SolverOptions{}.max_iterations;
     double tolerance = SolverOptions{}.tolerance;
   };

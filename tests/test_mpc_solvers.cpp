@@ -161,6 +161,6 @@ TEST_CASE("Every backend: solution is consistent with the formulation") {
 }
 
 TEST_CASE("Solver names are known and unknown ones refused") {
-  CHECK(SolverNames().front() == "nlopt");
+  CHECK(SolverNames().front() == "sqp");  // the default backend
   CHECK_THROWS_WITH(MakeSolver("simplex-of-doom"), Catch::Contains("unknown solver"));
 }

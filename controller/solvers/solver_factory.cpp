@@ -8,7 +8,9 @@
 
 namespace clearance {
 
-std::vector<std::string> SolverNames() { return {"nlopt", "ipopt", "sqp", "sqp-rti"}; }
+// The first is the default: the structure-exploiting SQP, which meets the accuracy and speed
+// targets of docs/solvers.md; the others are the baselines it is checked against.
+std::vector<std::string> SolverNames() { return {"sqp", "sqp-rti", "ipopt", "nlopt"}; }
 
 std::unique_ptr<Solver> MakeSolver(const std::string& name, const SolverOptions& options) {
   if (name == "nlopt") return std::make_unique<NloptSolver>(options);
