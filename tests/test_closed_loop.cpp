@@ -7,7 +7,9 @@
 //     ≥ 1.3 × without; the lateral error changes sign (the S), away from each pedestrian as it
 //     is passed; peak |yaw rate| and |lateral acceleration| within 20 % of the nominal run's
 //     (the route's bend sets the nominal peaks, so the S must be gentler than ordinary driving);
-//   - same scenario and seed: identical summary.json and time-series CSV content.
+//   - same scenario and seed: identical summary.json and time-series CSV content;
+//   - real-time iteration (sqp-rti, one SQP step per control step): min clearance and comfort
+//     maxima within 2 % of the converged sqp's.
 
 #include <algorithm>
 #include <map>
@@ -30,9 +32,10 @@ struct Run {
   RunMetrics metrics;
 };
 
-Run RunScenario(const std::string& name, bool biasing) {
+Run RunScenario(const std::string& name, bool biasing, const std::string& solver = "") {
   Scenario s = LoadScenarioFile(CLEARANCE_SOURCE_DIR "/scenarios/" + name + ".yaml");
   s.controller.biasing.enabled = biasing;
+  if (!solver.empty()) s.controller.solver = solver;
   Run r;
   r.result = RunClosedLoop(s);
   r.metrics = ComputeMetrics(r.result.record);
@@ -163,4 +166,21 @@ TEST_CASE("closed loop: same scenario and seed give identical outputs", "[closed
   CHECK(DumpJson(SummaryJson(a.result.record, a.metrics, info)) ==
         DumpJson(SummaryJson(b.result.record, b.metrics, info)));
   CHECK(TimeseriesCsv(a.result.record) == TimeseriesCsv(b.result.record));
+}
+
+TEST_CASE("closed loop: real-time iteration stays within 2 percent of converged SQP", "[closed_loop]") {
+  const std::string name = GENERATE(as<std::string>{}, "two_pedestrians", "parked_cars");
+  CAPTURE(name);
+  const Run converged = RunScenario(name, true, "sqp");
+  const Run rti = RunScenario(name, true, "sqp-rti");
+  REQUIRE(converged.result.solver == "sqp");
+  REQUIRE(rti.result.solver == "sqp-rti");
+  CheckSafeRun(rti, "sqp-rti");
+  auto within = [](double a, double b) { return std::abs(a - b) <= 0.02 * std::abs(b); };
+  CAPTURE(rti.metrics.min_clearance, converged.metrics.min_clearance);
+  CHECK(within(rti.metrics.min_clearance, converged.metrics.min_clearance));
+  CAPTURE(rti.metrics.max_abs_yaw_rate, converged.metrics.max_abs_yaw_rate);
+  CHECK(within(rti.metrics.max_abs_yaw_rate, converged.metrics.max_abs_yaw_rate));
+  CAPTURE(rti.metrics.max_abs_lateral_accel, converged.metrics.max_abs_lateral_accel);
+  CHECK(within(rti.metrics.max_abs_lateral_accel, converged.metrics.max_abs_lateral_accel));
 }
