@@ -23,7 +23,7 @@ using namespace clearance::sim;
 
 int main(int argc, char** argv) {
   CLI::App app{"Closed-loop benchmark: wall time per simulated second by part of the loop"};
-  std::string solver = "nlopt";
+  std::string solver = SolverNames().front();
   std::string dir = CLEARANCE_SOURCE_DIR "/scenarios";
   std::vector<std::string> names = {"two_pedestrians", "parked_cars", "cyclist", "crossing_pedestrian",
                                     "grid_traffic", "two_pedestrians_righthand"};
