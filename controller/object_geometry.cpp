@@ -9,17 +9,11 @@
 #include "input_error.h"
 
 namespace clearance {
-namespace {
 
-struct Extent {
-  double lon_min, lon_max, lat_min, lat_max;
-};
-
-// Extent of `box` in the frame with origin (ox, oy) and longitudinal axis at angle `theta`.
-Extent ExtentIn(const OrientedBox& box, double ox, double oy, double theta) {
+BoxExtent ExtentInFrame(const OrientedBox& box, double ox, double oy, double theta) {
   const double c = std::cos(theta), s = std::sin(theta);
   const double bc = std::cos(box.heading), bs = std::sin(box.heading);
-  Extent e{INFINITY, -INFINITY, INFINITY, -INFINITY};
+  BoxExtent e{INFINITY, -INFINITY, INFINITY, -INFINITY};
   for (const double fl : {-0.5, 0.5}) {
     for (const double fw : {-0.5, 0.5}) {
       const double px = box.x + fl * box.length * bc - fw * box.width * bs - ox;
@@ -34,8 +28,6 @@ Extent ExtentIn(const OrientedBox& box, double ox, double oy, double theta) {
   }
   return e;
 }
-
-}  // namespace
 
 const char* ToString(ObjectClass c) {
   switch (c) {
@@ -60,7 +52,7 @@ OrientedBox EgoFootprint::At(double x, double y, double heading) const {
 }
 
 ObjectGap ComputeGap(const ReferencePose& ref, const EgoFootprint& ego, const OrientedBox& object) {
-  const Extent e = ExtentIn(object, ref.x, ref.y, ref.theta);
+  const BoxExtent e = ExtentInFrame(object, ref.x, ref.y, ref.theta);
   ObjectGap gap;
   const double lat_centre = 0.5 * (e.lat_min + e.lat_max);
   gap.side = lat_centre >= 0.0 ? Side::kLeft : Side::kRight;
@@ -77,7 +69,7 @@ ObjectGap ComputeGap(const ReferencePose& ref, const EgoFootprint& ego, const Or
 }
 
 BoxSeparation Separation(const OrientedBox& a, const OrientedBox& b) {
-  const Extent e = ExtentIn(b, a.x, a.y, a.heading);
+  const BoxExtent e = ExtentInFrame(b, a.x, a.y, a.heading);
   BoxSeparation out;
   const double hl = 0.5 * a.length, hw = 0.5 * a.width;
   out.longitudinal_overlap = e.lon_max >= -hl && e.lon_min <= hl;

@@ -37,6 +37,13 @@ struct EgoFootprint {
   OrientedBox At(double x, double y, double heading) const;
 };
 
+/// Extent of a box's corners in the frame with origin (x, y) and longitudinal axis at angle
+/// `theta` (lateral to its left) [m].
+struct BoxExtent {
+  double lon_min, lon_max, lat_min, lat_max;
+};
+BoxExtent ExtentInFrame(const OrientedBox& box, double x, double y, double theta);
+
 enum class Side { kLeft, kRight };
 
 struct ObjectGap {

@@ -12,28 +12,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct Extent {
-  double lon_min, lon_max, lat_min, lat_max;
-};
-
 // Extent of `box` in the frame of `ref` (longitudinal along θ̄, lateral to its left).
-Extent ExtentIn(const OrientedBox& box, const ReferencePose& ref) {
-  const double c = std::cos(ref.theta), s = std::sin(ref.theta);
-  const double bc = std::cos(box.heading), bs = std::sin(box.heading);
-  Extent e{INFINITY, -INFINITY, INFINITY, -INFINITY};
-  for (const double fl : {-0.5, 0.5}) {
-    for (const double fw : {-0.5, 0.5}) {
-      const double px = box.x + fl * box.length * bc - fw * box.width * bs - ref.x;
-      const double py = box.y + fl * box.length * bs + fw * box.width * bc - ref.y;
-      const double lon = px * c + py * s;
-      const double lat = -px * s + py * c;
-      e.lon_min = std::min(e.lon_min, lon);
-      e.lon_max = std::max(e.lon_max, lon);
-      e.lat_min = std::min(e.lat_min, lat);
-      e.lat_max = std::max(e.lat_max, lat);
-    }
-  }
-  return e;
+BoxExtent ExtentIn(const OrientedBox& box, const ReferencePose& ref) {
+  return ExtentInFrame(box, ref.x, ref.y, ref.theta);
 }
 
 void RequireNonNegative(double v, const std::string& name) {
@@ -44,7 +25,7 @@ void RequireFinite(double v, const std::string& name) {
   if (!std::isfinite(v)) throw InputError(fmt::format("{}: must be finite, got {}", name, v));
 }
 
-bool LateralOverlap(const Extent& e, double lo, double hi) { return e.lat_max > lo && e.lat_min < hi; }
+bool LateralOverlap(const BoxExtent& e, double lo, double hi) { return e.lat_max > lo && e.lat_min < hi; }
 
 }  // namespace
 
@@ -102,7 +83,7 @@ std::vector<TubeBounds> BuildTube(const std::vector<ReferencePose>& refs, const 
     const double lon_hi = ego.front() + settings.reach_free_distance;
     bool left_free = true, right_free = true;
     for (const PredictedObject& o : objects) {
-      const Extent e = ExtentIn(o.footprints[k], refs[k]);
+      const BoxExtent e = ExtentIn(o.footprints[k], refs[k]);
       if (e.lon_max < lon_lo || e.lon_min > lon_hi) continue;
       if (r.left_strip > r.left_edge && LateralOverlap(e, r.left_edge, r.left_strip)) left_free = false;
       if (r.right_strip < r.right_edge && LateralOverlap(e, r.right_strip, r.right_edge)) right_free = false;
@@ -129,7 +110,7 @@ std::vector<TubeBounds> BuildTube(const std::vector<ReferencePose>& refs, const 
 
     // 3. objects.
     for (const PredictedObject& o : objects) {
-      const Extent e = ExtentIn(o.footprints[k], refs[k]);
+      const BoxExtent e = ExtentIn(o.footprints[k], refs[k]);
       if (e.lon_max < -ego.rear_overhang - m || e.lon_min > ego.front() + m) continue;
       if (0.5 * (e.lat_min + e.lat_max) >= 0.0) {
         e_max = std::min(e_max, e.lat_min - m - hw);
