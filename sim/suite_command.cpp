@@ -9,11 +9,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <thread>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "input_error.h"
@@ -42,6 +45,31 @@ std::string ShellQuote(const std::string& s) {
 }
 
 int DefaultJobs() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+// The closing lines of a suite: per variant, the clearance statistics, safety and comfort
+// maxima of DIR/summary.json, and where the figures and the report are.
+void PrintSummary(const fs::path& dir) {
+  const fs::path file = dir / "summary.json";
+  std::ifstream in(file);
+  if (!in) return;  // --no-report, or the report failed (already said)
+  const nlohmann::json j = nlohmann::json::parse(in);
+  std::cout << fmt::format("{:<8} {:>5} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>10} {:>9} {:>8} {:>8}\n", "variant",
+                           "runs", "failed", "passes", "min", "p10", "median", "mean", "collisions", "max_tube",
+                           "yaw_rate", "lat_acc");
+  for (const char* v : {"nominal", "biasing"}) {
+    if (!j["variants"].contains(v)) continue;
+    const nlohmann::json& s = j["variants"][v];
+    const nlohmann::json& c = s["clearance"];
+    auto num = [](const nlohmann::json& x) { return x.is_number() ? x.get<double>() : NAN; };
+    std::cout << fmt::format("{:<8} {:>5} {:>6} {:>6} {:>6.2f} {:>6.2f} {:>6.2f} {:>6.2f} {:>10} {:>9.3f} {:>8.3f} {:>8.3f}\n", v,
+                             s["runs"].get<int>(), s["failed_runs"].get<int>(), c["passes"].get<int>(), num(c["min"]),
+                             num(c["p10"]), num(c["median"]), num(c["mean"]), s["collisions"].get<int>(),
+                             num(s["max_tube_violation"]), num(s["max_abs_yaw_rate"]), num(s["max_abs_lateral_accel"]));
+  }
+  std::cout << "clearance [m], max_tube [m], yaw_rate [rad/s], lat_acc [m/s^2]\n";
+  std::cout << fmt::format("histogram: {}  (and histogram.svg)\nreport:    {}\n", (dir / "histogram.png").string(),
+                           (dir / "report.md").string());
+}
 
 }  // namespace
 
@@ -107,6 +135,7 @@ void AddSuiteCommand(CLI::App& app, Runner* run) {
         const SuiteRunSummary s = RunSuite(suite, o);
         std::cout << fmt::format("suite {}: {} runs, {} failed -> {}\n", suite.name, s.runs, s.failed,
                                  fs::absolute(o.out).lexically_normal().string());
+        if (o.report && shard.count == 1) PrintSummary(fs::absolute(o.out).lexically_normal());
         return s.failed > 0 ? 1 : 0;
       }
 
@@ -159,6 +188,7 @@ void AddSuiteCommand(CLI::App& app, Runner* run) {
       if (!png_error.empty()) std::cerr << "warning: no histogram.png: " << png_error << '\n';
       std::cout << fmt::format("suite {}: {} Slurm tasks, {} failed runs -> {}\n", suite.name, tasks, failed,
                                dir.string());
+      PrintSummary(dir);
       return failed > 0 ? 1 : 0;
     };
   });
