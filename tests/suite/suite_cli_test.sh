@@ -1,6 +1,7 @@
 #!/bin/sh
 # End-to-end with the real binary (SUMO): `clearance suite` locally, the same suite as two
-# shards in two directories merged by `clearance report`, byte-identical deterministic files;
+# shards in two directories merged by `clearance report` (and -j 1 against -j 2), byte-identical
+# deterministic files; the CI-suite regression claims;
 # and the bad-input contract (exit 2, message naming the problem).
 #
 # usage: suite_cli_test.sh CLEARANCE SUITE WORK
@@ -13,7 +14,7 @@ mkdir -p "$WORK"
 fail() { echo "FAIL: $*"; exit 1; }
 
 set +e
-"$CLEARANCE" suite "$SUITE" --out "$WORK/all" -j 2 --no-progress; rc_all=$?
+"$CLEARANCE" suite "$SUITE" --out "$WORK/all" -j 1 --no-progress; rc_all=$?
 "$CLEARANCE" suite "$SUITE" --out "$WORK/a" --shard 0/2 -j 2 --no-progress; rc_a=$?
 "$CLEARANCE" suite "$SUITE" --out "$WORK/b" --shard 1/2 -j 2 --no-progress; rc_b=$?
 set -e
@@ -25,13 +26,23 @@ for f in summary.json clearance_nominal.csv clearance_biasing.csv histogram.svg;
 done
 for f in report.md timing.json histogram.png; do [ -s "$WORK/all/$f" ] || fail "$f missing"; done
 grep -q '| nominal | all |' "$WORK/all/report.md" || fail "report.md has no clearance table"
-# The paper's claim on the CI suite: biasing raises the mean and the minimum passing clearance.
-python3 - "$WORK/all/summary.json" <<'PY' || fail "biasing did not increase the clearance"
+# The CI suite's regression claims: no collisions in either variant; every pass keeps a
+# non-negative clearance (the tube's promise); biasing raises the median by >= 0.15 m, and the
+# mean and the minimum too.
+python3 - "$WORK/all/summary.json" "$WORK/all/clearance_nominal.csv" "$WORK/all/clearance_biasing.csv" <<'PY' || fail "CI suite regression"
 import json, sys
 v = json.load(open(sys.argv[1]))["variants"]
 n, b = v["nominal"]["clearance"], v["biasing"]["clearance"]
-print(f"clearance nominal mean {n['mean']:.3f} min {n['min']:.3f}; biasing mean {b['mean']:.3f} min {b['min']:.3f}")
-sys.exit(0 if n["passes"] > 0 and b["mean"] > n["mean"] + 0.1 and b["min"] > n["min"] else 1)
+print(f"nominal median {n['median']:.3f} mean {n['mean']:.3f} min {n['min']:.3f}; "
+      f"biasing median {b['median']:.3f} mean {b['mean']:.3f} min {b['min']:.3f}")
+ok = n["passes"] > 0 and b["passes"] > 0
+ok &= v["nominal"]["collisions"] == 0 and v["biasing"]["collisions"] == 0
+for csv in sys.argv[2:]:
+    values = [float(line) for line in open(csv) if line.strip()]
+    ok &= len(values) > 0 and min(values) >= 0.0
+ok &= b["median"] >= n["median"] + 0.15
+ok &= b["mean"] > n["mean"] and b["min"] > n["min"]
+sys.exit(0 if ok else 1)
 PY
 # `clearance report` rebuilds the same deterministic files in place.
 cp "$WORK/all/summary.json" "$WORK/summary.before"
