@@ -17,9 +17,22 @@ bool HasSafetyVariable(const MpcProblem& p, int k) {
   return p.biasing.enabled && p.biasing.alpha > 0.0 && (p.stages[k].left || p.stages[k].right);
 }
 
+// Real-time iteration bounds the interior point of its one QP: on the recorded SUMO sequences
+// (bench/problems, 720 warm-started steps) the RTI QP takes 4-15 iterations except on one step,
+// where it ran to the general cap of 60 (1.4 ms); capped at 30 that step's cost differed by
+// 8e-7 relative. The line search of the SQP step still guards a capped QP's step.
+constexpr int kRtiQpIterations = 30;
+
+RiccatiQpOptions QpOptionsFor(SqpMode mode) {
+  RiccatiQpOptions o;
+  if (mode == SqpMode::kRealTimeIteration) o.max_iterations = kRtiQpIterations;
+  return o;
+}
+
 }  // namespace
 
-SqpSolver::SqpSolver(const SolverOptions& options, SqpMode mode) : options_(options), mode_(mode) {
+SqpSolver::SqpSolver(const SolverOptions& options, SqpMode mode)
+    : options_(options), mode_(mode), qp_(QpOptionsFor(mode)) {
   options_.Validate();
 }
 
