@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "input_error.h"
+#include "scratch_files.h"
 #include "report.h"
 #include "run_outputs.h"
 
@@ -22,30 +23,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string Read(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+std::string Read(const fs::path& p) { return testing::ReadFile(p); }
 
-// Scratch directories, removed when the test program exits.
-struct ScratchDirs {
-  std::vector<fs::path> dirs;
-  ~ScratchDirs() {
-    std::error_code ec;
-    for (const fs::path& d : dirs) fs::remove_all(d, ec);
-  }
-};
-
-fs::path Scratch(const std::string& name) {
-  static ScratchDirs scratch;
-  const fs::path d = fs::temp_directory_path() / (fmt::format("clearance_test_report_{}_{}", ::getpid(), name));
-  scratch.dirs.push_back(d);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path Scratch(const std::string& name) { return testing::ScratchDir("test_report", name, true); }
 
 // A straight run past one agent at lateral centre offset y (box width 0.5 → clearance
 // |y| − 0.25 − 0.865); solve time `ms` per step.

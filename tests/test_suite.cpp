@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "input_error.h"
+#include "scratch_files.h"
 #include "report.h"
 #include "suite.h"
 
@@ -27,29 +28,9 @@ namespace {
 
 const std::string kSource = std::string(CLEARANCE_SOURCE_DIR) + "/scenarios/test_suite.yaml";  // virtual
 
-std::string Read(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+std::string Read(const fs::path& p) { return testing::ReadFile(p); }
 
-// Scratch directories, removed when the test program exits.
-struct ScratchDirs {
-  std::vector<fs::path> dirs;
-  ~ScratchDirs() {
-    std::error_code ec;
-    for (const fs::path& d : dirs) fs::remove_all(d, ec);
-  }
-};
-
-fs::path Scratch(const std::string& name) {
-  static ScratchDirs scratch;
-  const fs::path d = fs::temp_directory_path() / (fmt::format("clearance_test_suite_{}_{}", ::getpid(), name));
-  scratch.dirs.push_back(d);
-  fs::remove_all(d);
-  return d;
-}
+fs::path Scratch(const std::string& name) { return testing::ScratchDir("test_suite", name, false); }
 
 const char* kStreetSuite = R"(
 version: 1
