@@ -16,26 +16,10 @@
 
 #include "bench_problems.h"
 #include "solvers/nlopt_solver.h"
+#include "solvers/solve_time_stats.h"
 #include "solvers/solver.h"
 
 using namespace clearance;
-
-namespace {
-
-struct Stats {
-  double mean = 0, p99 = 0, max = 0;
-};
-
-Stats Summarize(std::vector<double> ms) {
-  std::sort(ms.begin(), ms.end());
-  Stats s;
-  for (double t : ms) s.mean += t / ms.size();
-  s.p99 = ms[std::min(ms.size() - 1, static_cast<size_t>(std::ceil(0.99 * ms.size())) - 1)];
-  s.max = ms.back();
-  return s;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Benchmark every MPC backend on a fixed problem set"};
@@ -71,21 +55,21 @@ int main(int argc, char** argv) {
     for (const std::string& name : solvers) {
       {
         const std::vector<SolverResult>& results = cold.at(name);
-        std::vector<double> ms;
+        std::vector<double> times;
         double iterations = 0, gap = 0;
         int failures = 0;
         for (size_t i = 0; i < results.size(); ++i) {
-          ms.push_back(results[i].solve_time * 1e3);
+          times.push_back(results[i].solve_time);
           iterations += results[i].iterations / static_cast<double>(results.size());
           if (!results[i].Usable(1e-6)) ++failures;
           gap = std::max(gap, (results[i].cost - best[i]) / std::max(1e-9, std::abs(best[i])));
         }
-        const Stats s = Summarize(ms);
+        const SolveTimeStats t = ComputeSolveTimeStats(times);
         const char* start = "cold";
         fmt::print("{:<14} {:<9} {:<5} {:>9.3f} {:>9.3f} {:>9.3f} {:>7.1f} {:>11.2e} {:>6}\n", name,
-                   biasing ? "biasing" : "nominal", start, s.mean, s.p99, s.max, iterations, gap, failures);
+                   biasing ? "biasing" : "nominal", start, t.mean_ms, t.p99_ms, t.max_ms, iterations, gap, failures);
         rows.push_back({{"solver", name}, {"biasing", biasing}, {"start", start},
-                        {"problems", results.size()}, {"mean_ms", s.mean}, {"p99_ms", s.p99}, {"max_ms", s.max},
+                        {"problems", results.size()}, {"mean_ms", t.mean_ms}, {"p99_ms", t.p99_ms}, {"max_ms", t.max_ms},
                         {"mean_iterations", iterations}, {"max_rel_cost_gap", gap}, {"failures", failures}});
       }
     }

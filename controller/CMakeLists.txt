@@ -10,6 +10,7 @@ add_library(clearance_controller
   problem_json.cpp
   receding_horizon_controller.cpp
   solvers/solver.cpp
+  solvers/solve_time_stats.cpp
   solvers/condensed_problem.cpp
   solvers/dense_nlp.cpp
   solvers/initial_guess.cpp

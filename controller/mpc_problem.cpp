@@ -130,8 +130,12 @@ double SafetyUpperBound(const MpcProblem& problem, int k, double e_lat) {
 }
 
 DecisionVariables CompleteDecisionVariables(const MpcProblem& problem, const Eigen::VectorXd& u) {
+  return CompleteDecisionVariables(problem, u, Rollout(problem, u));
+}
+
+DecisionVariables CompleteDecisionVariables(const MpcProblem& problem, const Eigen::VectorXd& u,
+                                            const std::vector<State>& x) {
   const int N = problem.N();
-  const std::vector<State> x = Rollout(problem, u);
   DecisionVariables z;
   z.u = u;
   z.s = Eigen::VectorXd::Constant(N + 1, problem.biasing.s_target);
@@ -146,9 +150,12 @@ DecisionVariables CompleteDecisionVariables(const MpcProblem& problem, const Eig
 }
 
 double EvaluateCost(const MpcProblem& problem, const DecisionVariables& z) {
+  return EvaluateCost(problem, z, Rollout(problem, z.u));
+}
+
+double EvaluateCost(const MpcProblem& problem, const DecisionVariables& z, const std::vector<State>& x) {
   const int N = problem.N();
   const Weights& w = problem.weights;
-  const std::vector<State> x = Rollout(problem, z.u);
   double J = 0.0;
   for (int k = 0; k <= N; ++k) {
     const TrackingError e = ComputeTrackingError(x[k], problem.stages[k].ref);
@@ -169,9 +176,12 @@ double EvaluateCost(const MpcProblem& problem, const DecisionVariables& z) {
 }
 
 double ConstraintViolation(const MpcProblem& problem, const DecisionVariables& z) {
+  return ConstraintViolation(problem, z, Rollout(problem, z.u));
+}
+
+double ConstraintViolation(const MpcProblem& problem, const DecisionVariables& z, const std::vector<State>& x) {
   const int N = problem.N();
   const VehicleLimits& lim = problem.vehicle;
-  const std::vector<State> x = Rollout(problem, z.u);
   double worst = 0.0;
   auto above = [&worst](double value, double bound) { worst = std::max(worst, value - bound); };
   for (int k = 0; k < N; ++k) {

@@ -105,12 +105,19 @@ double SafetyUpperBound(const MpcProblem& problem, int k, double e_lat);
 /// For a given u, the s and slack that minimize the cost: ε_k = max(0, tube violation),
 /// s_k = min(s_target, object bounds). Exactly feasible for the soft constraints.
 DecisionVariables CompleteDecisionVariables(const MpcProblem& problem, const Eigen::VectorXd& u);
+/// The same from u's states `x` = Rollout(problem, u), already at hand.
+DecisionVariables CompleteDecisionVariables(const MpcProblem& problem, const Eigen::VectorXd& u,
+                                            const std::vector<State>& x);
 
 /// J at (u, s, slack) by the formula above (the α term only when biasing is enabled).
 double EvaluateCost(const MpcProblem& problem, const DecisionVariables& z);
+/// The same with `x` = Rollout(problem, z.u) given.
+double EvaluateCost(const MpcProblem& problem, const DecisionVariables& z, const std::vector<State>& x);
 
 /// Largest violation of any constraint (input and curvature bounds, tube with slack, slack ≥ 0,
 /// safety) at z; 0 when feasible.
 double ConstraintViolation(const MpcProblem& problem, const DecisionVariables& z);
+/// The same with `x` = Rollout(problem, z.u) given.
+double ConstraintViolation(const MpcProblem& problem, const DecisionVariables& z, const std::vector<State>& x);
 
 }  // namespace clearance

@@ -32,6 +32,7 @@
 #include "object_selector.h"
 #include "problem_json.h"
 #include "receding_horizon_controller.h"
+#include "solvers/solve_time_stats.h"
 #include "solvers/solver.h"
 
 namespace clearance::cli {
@@ -219,7 +220,7 @@ std::vector<Sequence> LoadSequences(const std::string& root) {
 // Replay and statistics.
 
 struct Run {
-  std::vector<double> ms;
+  std::vector<double> solve_times;  // [s], one per problem
   std::vector<double> cost;
   std::vector<int> iterations;
   double max_violation = 0.0;
@@ -242,7 +243,7 @@ Run Replay(const std::string& solver_name, const std::vector<const Sequence*>& s
         r = solver->Solve(p, warm ? &*warm : nullptr);
         seconds = std::min(seconds, r.solve_time);
       }
-      run.ms.push_back(seconds * 1e3);
+      run.solve_times.push_back(seconds);
       run.cost.push_back(r.cost);
       run.iterations.push_back(r.iterations);
       run.max_violation = std::max(run.max_violation, r.constraint_violation);
@@ -255,12 +256,6 @@ Run Replay(const std::string& solver_name, const std::vector<const Sequence*>& s
     }
   }
   return run;
-}
-
-double Percentile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  const size_t i = static_cast<size_t>(std::ceil(q * static_cast<double>(v.size())));
-  return v[std::clamp<size_t>(i, 1, v.size()) - 1];
 }
 
 }  // namespace
@@ -328,9 +323,10 @@ void AddBenchCommand(CLI::App& app, Runner* run) {
         }
         for (const std::string& name : opt->solvers) {
           const Run& r = runs[name];
-          double mean = 0.0, iters = 0.0, gap = 0.0, mean_gap = 0.0;
+          const SolveTimeStats t = ComputeSolveTimeStats(r.solve_times);
+          const double mean = t.mean_ms, p99 = t.p99_ms, max = t.max_ms;
+          double iters = 0.0, gap = 0.0, mean_gap = 0.0;
           for (size_t i = 0; i < count; ++i) {
-            mean += r.ms[i] / count;
             iters += static_cast<double>(r.iterations[i]) / count;
             if (std::isfinite(best[i])) {
               const double g = (r.cost[i] - best[i]) / std::max(std::abs(best[i]), 1e-9);
@@ -338,8 +334,6 @@ void AddBenchCommand(CLI::App& app, Runner* run) {
               mean_gap += g / count;
             }
           }
-          const double p99 = Percentile(r.ms, 0.99);
-          const double max = *std::max_element(r.ms.begin(), r.ms.end());
           const char* variant = biasing ? "biasing" : "nominal";
           fmt::print("{:<9} {:<8} {:>8} {:>9.3f} {:>9.3f} {:>9.3f} {:>7.2f} {:>10.2e} {:>10.2e} {:>10.2e} {:>6}\n", name,
                      variant, count, mean, p99, max, iters, mean_gap, gap, r.max_violation, r.failures);

@@ -10,6 +10,7 @@
 
 #include "object_geometry.h"
 #include "run_record.h"
+#include "solvers/solve_time_stats.h"
 
 namespace clearance::sim {
 
@@ -64,13 +65,8 @@ RunMetrics ComputeMetrics(const RunRecord& record, const PassSettings& settings 
 bool BoxesIntersect(const OrientedBox& a, const OrientedBox& b);
 
 /// Wall-clock solve time statistics [ms]. Not deterministic; for timing.json only.
-struct SolveTimeStats {
-  int samples = 0;
-  double mean_ms = 0.0;
-  double p99_ms = 0.0;  ///< nearest-rank 99th percentile: the ⌈0.99 n⌉-th smallest
-  double max_ms = 0.0;
-};
-SolveTimeStats ComputeSolveTimeStats(const std::vector<double>& solve_times);  ///< times in [s]
+/// Solve-time statistics of every step of a run (beside the overload for a list of times).
+using clearance::ComputeSolveTimeStats;
 SolveTimeStats ComputeSolveTimeStats(const RunRecord& record);
 
 /// "left" / "right".

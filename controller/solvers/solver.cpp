@@ -66,11 +66,12 @@ SolverResult Solver::Solve(const MpcProblem& problem, const DecisionVariables* w
     if (result.message.empty()) result.message = "backend returned no finite input";
     backend.u = u0;
   }
-  result.z = CompleteDecisionVariables(problem, backend.u);
-  result.x = Rollout(problem, result.z.u);
+  // One rollout of the returned u serves the completion, the cost and the violation.
+  result.x = Rollout(problem, backend.u);
+  result.z = CompleteDecisionVariables(problem, backend.u, result.x);
   result.e_lat = LateralErrors(problem, result.x);
-  result.cost = EvaluateCost(problem, result.z);
-  result.constraint_violation = ConstraintViolation(problem, result.z);
+  result.cost = EvaluateCost(problem, result.z, result.x);
+  result.constraint_violation = ConstraintViolation(problem, result.z, result.x);
   result.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
