@@ -21,15 +21,23 @@ bool HasSafetyVariable(const MpcProblem& p, int k) {
   return p.biasing.enabled && p.biasing.alpha > 0.0 && (p.stages[k].left || p.stages[k].right);
 }
 
-// Real-time iteration bounds the interior point of its one QP: on the recorded SUMO sequences
-// (bench/problems, 720 warm-started steps) the RTI QP takes 4-15 iterations except on one step,
-// where it ran to the general cap of 60 (1.4 ms); capped at 30 that step's cost differed by
-// 8e-7 relative. The line search of the SQP step still guards a capped QP's step.
-constexpr int kRtiQpIterations = 30;
+// Real-time iteration solves its one QP less exactly than converged SQP does, since that QP's
+// step is all it takes. Measured on the recorded SUMO sequences (bench/problems, 720
+// warm-started steps, each with and without the comfort rows): with the QP's general
+// tolerance 1e-10 and cap 60 the RTI QP took 4 iterations on most steps, 6-12 on a third of the
+// biasing steps and 60 on one (1.4 ms); at tolerance 1e-8 the common case takes 3 (the mean
+// falls from 4.7 to 3.8 iterations), and no capped step ran past 15 iterations except that one.
+// The relative cost gap to converged SQP was unchanged to three digits (it is RTI's
+// linearization, ~1e-3 mean). The line search of the SQP step still guards a capped QP's step.
+constexpr double kRtiQpTolerance = 1e-8;
+constexpr int kRtiQpIterations = 15;
 
 RiccatiQpOptions QpOptionsFor(SqpMode mode) {
   RiccatiQpOptions o;
-  if (mode == SqpMode::kRealTimeIteration) o.max_iterations = kRtiQpIterations;
+  if (mode == SqpMode::kRealTimeIteration) {
+    o.tolerance = kRtiQpTolerance;
+    o.max_iterations = kRtiQpIterations;
+  }
   return o;
 }
 
