@@ -17,6 +17,10 @@ double Ramp(double s, double a, double b) {
 
 }  // namespace
 
+double ShiftRampLength(const PlannerSettings& settings) {
+  return std::max(settings.min_shift_ramp, settings.target_speed * settings.shift_ramp_time);
+}
+
 std::pair<double, double> ShiftLimits(const PathSample& p, const PlannerSettings& settings) {
   auto limit = [&](Beyond b, double edge, double far, double side) {
     if (b == Beyond::kBikeLane && settings.allow_bike_lane) return far;
@@ -34,7 +38,7 @@ ReferenceShift::ReferenceShift(const RoutePath& path, const PlannerSettings& set
     : path_(path) {
   const double hw = 0.5 * ego.width;
   const double front = ego.front();
-  const double ramp = std::max(settings.min_shift_ramp, settings.target_speed * settings.shift_ramp_time);
+  const double ramp = ShiftRampLength(settings);
   const auto& smp = path.samples();
   i_lo_ = std::max(0, path.SampleIndex(s0 - 5.0) - 2);
   i_hi_ = std::min(static_cast<int>(smp.size()) - 1, path.SampleIndex(s0 + reach + 5.0) + 2);

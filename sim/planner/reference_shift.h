@@ -42,6 +42,9 @@ class ReferenceShift {
   std::vector<double> offset_, slope_, second_, kappa_slope_;  // o, o', o'', κ' per sample
 };
 
+/// Length of the half-cosine ramps on both sides of a static object's shift plateau [m].
+double ShiftRampLength(const PlannerSettings& settings);
+
 /// Where the ego body may go for a shift of the reference at a sample (e, + left): as far as the
 /// tube could ever reach there (lane edge, + oncoming_reach into a car lane, over a bike lane if
 /// allowed). {right limit, left limit}.

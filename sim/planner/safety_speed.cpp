@@ -38,9 +38,14 @@ SafetySpeedCap::SafetySpeedCap(const SafetySpeedSettings& settings, double targe
     };
     const double s_left = safety(st.left, -e), s_right = safety(st.right, e);
     const double s = std::max(0.0, s_left + s_right - s_target);
+    // A side's speed, never so low that the ego would ride beside an object moving along.
+    auto side_speed = [&](ObjectClass c, double v_object) {
+      const double v = settings.For(c).Speed(s, target_speed);
+      return v_object > 0.0 ? std::max(v, std::min(target_speed, v_object + kPassSpeedMargin)) : v;
+    };
     double v = INFINITY;
-    if (st.left) v = std::min(v, settings.For(st.left_class).Speed(s, target_speed));
-    if (st.right) v = std::min(v, settings.For(st.right_class).Speed(s, target_speed));
+    if (st.left) v = std::min(v, side_speed(st.left_class, st.left_speed));
+    if (st.right) v = std::min(v, side_speed(st.right_class, st.right_speed));
     if (v < target_speed) points_.push_back({st.s, v});
   }
 }

@@ -18,6 +18,11 @@
 // and the cap at arc length s is the tightest braking curve to those points ahead,
 // min_k sqrt(V_k² + 2 b max(0, p_k − s)) over p_k ≥ s (b = max_decel). Without a prediction
 // (first step, solver fallback) e_k = 0: the ego on its reference.
+//
+// A side object moving along the path at v_o > 0 (a cyclist ridden beside) does not cap the
+// ego below min(v_target, v_o + kPassSpeedMargin): a cap near v_o would have the ego ride beside
+// it instead of passing (measured: the nominal ego kept 1.3 m beside a cyclist for 4 s into the
+// next junction and touched it there).
 
 #include <array>
 #include <optional>
@@ -54,11 +59,15 @@ struct SafetySpeedSettings {
 inline constexpr DoubleField<SafetySpeedMap> kSafetySpeedMapFields[] = {
     {"s_slow", &SafetySpeedMap::s_slow}, {"s_free", &SafetySpeedMap::s_free}, {"min_speed", &SafetySpeedMap::min_speed}};
 
+/// The least speed margin over a side object moving along the path that a cap leaves [m/s].
+inline constexpr double kPassSpeedMargin = 2.0;
+
 /// What the previous plan selected at one stage.
 struct PlannedStageSafety {
   double s = 0.0;  ///< arc length of the stage's reference point [m]
   std::optional<SideObject> left, right;
   ObjectClass left_class = ObjectClass::kCar, right_class = ObjectClass::kCar;
+  double left_speed = 0.0, right_speed = 0.0;  ///< the objects' velocity along the path [m/s]
 };
 
 /// Speed caps at points along the path.

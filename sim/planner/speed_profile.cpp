@@ -47,6 +47,63 @@ bool LaneChangeRefused(const RoutePath& path, const PathLaneChange& lc, const Pl
   return false;
 }
 
+// Time [s] to cover distance d starting at v0, accelerating at `accel` up to v_max (0 for d ≤ 0).
+double TravelTime(double d, double v0, double accel, double v_max) {
+  if (d <= 0.0) return 0.0;
+  v0 = std::min(v0, v_max);
+  const double d_acc = (v_max * v_max - v0 * v0) / (2.0 * accel);  // distance to reach v_max
+  if (d <= d_acc) return (std::sqrt(v0 * v0 + 2.0 * accel * d) - v0) / accel;
+  return (v_max - v0) / accel + (d - d_acc) / std::max(v_max, 1e-3);
+}
+
+// Yielding at a pinch (speed from safety; docs/planner.md "Yield at a pinch"): an intruding
+// static object the reference shifts around and a vehicle coming the other way on the side the
+// ego shifts to make a pinch when the lateral gap between them leaves the ego less than
+// kPinchClearance on each side. The ego then waits at the start of the shift's ramp while, going
+// now at cruise speed, it would be in the shifted stretch when that vehicle is abreast of it
+// (constant velocity, kPinchTimeMargin of slack): they meet where the ego is still in its lane,
+// as drivers let the oncoming car go first. The stop point, or +∞.
+constexpr double kPinchTimeMargin = 1.0;  // [s]
+constexpr double kPinchClearance = 1.0;   // [m]
+constexpr double kMinShift = 0.05;        // smaller shifts are no pinch [m]
+constexpr double kStopTolerance = 0.5;    // [m]
+
+double PinchYieldStop(const RoutePath& path, const PlannerSettings& settings, const EgoFootprint& ego,
+                      const std::vector<ObservedObject>& objects, const std::vector<std::vector<PathExtent>>& ext,
+                      const ReferenceShift& shift, double s0, double speed, double cruise) {
+  const double b = settings.max_decel;
+  const double ramp = ShiftRampLength(settings);
+  double s_stop = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < objects.size(); ++i) {
+    const PathExtent& x = ext[i][0];
+    if (!objects[i].is_static || !x.valid || x.s_lo > s0 + settings.static_lookahead) continue;
+    const double o = shift.Offset(x.s_mid());
+    if (std::abs(o) < kMinShift) continue;
+    const double q0 = x.s_lo - ego.front() - ramp;   // rear axle where the ramp begins
+    const double q1 = x.s_hi + ego.rear_overhang;    // ... and where the plateau ends
+    // Past the stop point (standing at it still counts as before), or committed.
+    if (s0 > q0 + kStopTolerance || speed * speed / (2.0 * b) > q0 - s0 + kStopTolerance) continue;
+    const double t_in = TravelTime(q0 - s0, speed, settings.max_accel, cruise);
+    const double t_out = TravelTime(q1 - s0, speed, settings.max_accel, cruise);
+    const double body_lo = q0 - ego.rear_overhang, body_hi = q1 + ego.front();
+    for (size_t j = 0; j < objects.size(); ++j) {
+      const ObservedObject& v = objects[j];
+      const PathExtent& y = ext[j][0];
+      if (v.is_static || v.object_class == ObjectClass::kPedestrian || !y.valid) continue;
+      const double th = path.At(y.s_mid()).theta;
+      const double v_along = v.velocity.x() * std::cos(th) + v.velocity.y() * std::sin(th);
+      if (v_along > -0.5 || y.s_hi < body_lo) continue;  // not coming, or already past
+      // Beside the object on the side the ego shifts to, too close to it to pass both.
+      const double gap = o < 0.0 ? x.e_lo - y.e_hi : y.e_lo - x.e_hi;
+      if (gap <= 0.0 || gap - ego.width >= 2.0 * kPinchClearance) continue;
+      const double u_in = std::max(0.0, (y.s_lo - body_hi) / -v_along);
+      const double u_out = (y.s_hi - body_lo) / -v_along;
+      if (u_in <= t_out + kPinchTimeMargin && u_out >= t_in - kPinchTimeMargin) s_stop = std::min(s_stop, q0);
+    }
+  }
+  return s_stop;
+}
+
 }  // namespace
 
 PathSpeedLimit::PathSpeedLimit(const RoutePath& path, const PlannerSettings& settings, const SteeringLimits& steering)
@@ -159,6 +216,10 @@ SpeedPlan PlanSpeed(const RoutePath& path, const PathSpeedLimit& limit, const Pl
     if (can_stop && LaneChangeRefused(path, *lc, settings, ego, horizon, objects, s0, speed)) {
       s_stop = std::min(s_stop, lc->s_begin);
     }
+  }
+  if (safety_cap != nullptr) {
+    const double cruise = std::min(settings.target_speed, path.PieceAt(s0).speed_limit);
+    s_stop = std::min(s_stop, PinchYieldStop(path, settings, ego, objects, ext, shift, s0, speed, cruise));
   }
   // Leaders: any other object in the corridor ahead at stage k.
   auto leader_limit = [&](int k, double s_k) {

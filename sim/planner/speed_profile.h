@@ -10,7 +10,10 @@
 //     curvature κ_e differs from the path's by Δκ, v ≤ η u_max sqrt(6 e_c / Δκ³): catching up at
 //     the rate η u_max over a distance ∝ v drifts Δκ³ v² / (6 η² u_max²) sideways, kept ≤ e_c
 //     (kCatchUpDrift); Δκ shrinks by η u_max Ts per stage;
-//   - a cap from the predicted safety (safety_speed.h), when speed_from_safety is enabled;
+//   - a cap from the predicted safety (safety_speed.h), when speed_from_safety is enabled, and
+//     then also a stop at the start of the shift around an intruding static object while a
+//     vehicle coming the other way would meet the ego beside it (docs/planner.md "Yield at a
+//     pinch");
 //   - a stop point pedestrian_gap before the first pedestrian whose predicted footprint enters
 //     the ego's swept corridor ahead: ± half width + max(corridor_margin, object_margin) around
 //     the shifted reference, or around the nearest the car can get to it before it arrives

@@ -15,8 +15,9 @@
 //   - comfort rows (issue 11): two_pedestrians with biasing at 8 and 13.9 m/s keeps the lateral
 //     acceleration of the pass window within the configured limit + 0.1 m/s² and at 8 m/s still
 //     gains ≥ 0.4 m of minimum clearance; without the rows the same run exceeds the limit;
-//   - speed from safety at the pinch point: ≤ 60 % of the free-road speed abreast of the parked
-//     car, more clearance to it; without it the run is unchanged;
+//   - speed from safety at the pinch point: the ego meets the oncoming car at ≤ 60 % of its
+//     free-road speed, waiting in its lane, passes the parked car after it and gains clearance to
+//     both; with it off the run is unchanged;
 //   - grid_traffic with a steering-rate bound of ±0.05 1/(m·s): completes its route inside the
 //     tube (≤ 0.05 m).
 
@@ -265,7 +266,7 @@ TEST_CASE("closed loop: comfort rows bound the lateral acceleration of the biasi
   CHECK(PassWindowLateralAccel(free) > 1.2 + 0.3);
 }
 
-TEST_CASE("closed loop: pinch point - speed from safety slows the ego between the parked and the oncoming car", "[closed_loop]") {
+TEST_CASE("closed loop: pinch point - with speed from safety the ego lets the oncoming car through first", "[closed_loop]") {
   Scenario s = LoadNamed("pinch_point");
   REQUIRE(s.controller.biasing.enabled);
   REQUIRE_FALSE(s.planner.speed_from_safety.enabled);
@@ -285,14 +286,19 @@ TEST_CASE("closed loop: pinch point - speed from safety slows the ego between th
   const Pass& oncoming_slow = PassOf(slow.metrics, "oncoming_1");
   CAPTURE(parked_plain.ego_speed, parked_plain.clearance, oncoming_plain.ego_speed, oncoming_plain.clearance);
   CAPTURE(parked_slow.ego_speed, parked_slow.clearance, oncoming_slow.ego_speed, oncoming_slow.clearance);
-  // Without it the ego keeps its free-road speed through the pinch (the issue's observation).
+  // Without it the ego keeps its free-road speed through the pinch (the issue's observation),
+  // meeting the oncoming car beside the parked one.
   CHECK(parked_plain.ego_speed >= 0.99 * s.planner.target_speed);
-  // With it: at most 60 % of that abreast of the parked car and while meeting the oncoming car,
-  CHECK(parked_slow.ego_speed <= 0.6 * parked_plain.ego_speed);
+  CHECK(oncoming_plain.ego_speed >= 0.99 * s.planner.target_speed);
+  CHECK(std::abs(oncoming_plain.time - parked_plain.time) < 1.0);
+  // With it the ego yields (planner "Yield at a pinch"): it meets the oncoming car at most at
+  // 60 % of that speed (it waits in its lane before the shift), and passes the parked car only
+  // after the oncoming one has gone, so the pinch never forms;
   CHECK(oncoming_slow.ego_speed <= 0.6 * oncoming_plain.ego_speed);
-  // more clearance to the parked car, and no less than 0.05 m less to the oncoming one.
+  CHECK(parked_slow.time > oncoming_slow.time + 1.0);
+  // it gains clearance to both.
   CHECK(parked_slow.clearance >= parked_plain.clearance + 0.05);
-  CHECK(oncoming_slow.clearance >= oncoming_plain.clearance - 0.05);
+  CHECK(oncoming_slow.clearance >= oncoming_plain.clearance + 0.05);
   // Once past, the ego returns to its target speed.
   CHECK(slow.result.record.steps.back().speed == Approx(s.planner.target_speed));
 }

@@ -294,6 +294,52 @@ TEST_CASE("planner: the reference moves around a protruding parked car, smoothly
   CHECK(pose.y == Approx(k * 1.6).margin(1e-6));  // back on the centreline afterwards
 }
 
+TEST_CASE("planner: with speed from safety the ego lets an oncoming car through a pinch first") {
+  const bool lefthand = GENERATE(true, false);
+  CAPTURE(lefthand);
+  const RoadModel road = StraightStreet(lefthand, 200.0);
+  const double k = road.kerb_sign();
+  // The parked car of the test above (0.6 m into the lane: the reference shifts 0.365 m toward
+  // the centre) and a car coming the other way that meets the ego beside it at 8 m/s. The gap
+  // between them, 1.0 + 2.3 m, leaves the 1.73 m ego less than 1 m on each side: a pinch.
+  const OrientedBox car{60.0, k * (1.6 + 1.9), 0.0, 4.5, 1.8};
+  const ObservedObject parked = MovingObject("parked", ObjectClass::kStatic, car, Point(0, 0), /*is_static=*/true);
+  const ObservedObject oncoming0 =
+      MovingObject("oncoming", ObjectClass::kCar, {112.0, -k * 1.6, 3.14159265358979, 4.5, 1.8}, Point(-8.0, 0.0));
+  auto drive = [&](bool speed_from_safety, double* meet_offset, double* min_speed_before) {
+    PlannerSettings s;
+    s.speed_from_safety.enabled = speed_from_safety;
+    Planner planner(road, {"AB"}, s, kEgo, kHorizon);
+    ReferencePose pose{5.0, k * 1.6, 0.0, 0.0};
+    double v = 8.0;
+    *meet_offset = NAN;
+    *min_speed_before = v;
+    for (int step = 0; step < 400; ++step) {
+      const ObservedObject oncoming = Advance(oncoming0, step * kHorizon.Ts);
+      const PlannerOutput out = planner.Plan(At(pose.x, pose.y, pose.theta, v, {parked, oncoming}));
+      CheckTubeOrdered(out);
+      pose = out.stages[1].ref;  // perfect tracking
+      v = out.speed_command;
+      // Where the ego is when the oncoming car's front is abreast of the ego's rear axle.
+      if (std::isnan(*meet_offset) && oncoming.box.x - 2.25 <= pose.x) *meet_offset = k * (pose.y - k * 1.6);
+      if (pose.x < car.x) *min_speed_before = std::min(*min_speed_before, v);
+    }
+    return pose;
+  };
+  double meet_plain = 0.0, meet_yield = 0.0, slowest_plain = 0.0, slowest_yield = 0.0;
+  const ReferencePose end_plain = drive(false, &meet_plain, &slowest_plain);
+  const ReferencePose end_yield = drive(true, &meet_yield, &slowest_yield);
+  CAPTURE(meet_plain, meet_yield, slowest_plain, slowest_yield);
+  // Without it the ego meets the car at full speed, shifted toward it by the parked car.
+  CHECK(slowest_plain == Approx(8.0));
+  CHECK(-meet_plain > 0.3);
+  // With it the ego stops before the shift and meets the car in its own lane, then goes on.
+  CHECK(slowest_yield < 0.1);
+  CHECK(std::abs(meet_yield) < 0.01);
+  CHECK(end_plain.x > 150.0);
+  CHECK(end_yield.x > 80.0);
+}
+
 TEST_CASE("planner: no room beside an object gives a collapsed, never inverted, tube") {
   const RoadModel road = StraightStreet(true, 200.0);
   // Two cyclists squeezing the ego from both sides, riding along with it.

@@ -74,6 +74,26 @@ TEST_CASE("speed from safety: caps from the predicted motion, one side and two")
   CHECK(none.At(0.0, 3.0) == INFINITY);
 }
 
+TEST_CASE("speed from safety: an object moving along the path leaves the ego a speed to pass it") {
+  SafetySpeedSettings set;
+  set.enabled = true;
+  const double target = 8.0, st = 1.0;
+  // A cyclist 0.3 m beside the reference: safety below s_slow, so at rest it caps at min_speed.
+  PlannedStageSafety beside = Planned(10.0, Object(0.3), std::nullopt, ObjectClass::kCyclist);
+  const double v_map = set.For(ObjectClass::kCyclist).Speed(LateralSafety{3.0, 0.7}.Value(0.3, st), target);
+  REQUIRE(v_map == Approx(set.For(ObjectClass::kCyclist).min_speed));
+  CHECK(SafetySpeedCap(set, target, st, {beside}, {}).Lowest() == Approx(v_map));
+  // Riding at 4.5 m/s: never below 4.5 + kPassSpeedMargin, so the ego passes instead of riding along.
+  beside.left_speed = 4.5;
+  CHECK(SafetySpeedCap(set, target, st, {beside}, {}).Lowest() == Approx(4.5 + kPassSpeedMargin));
+  // Fast enough that the margin would reach the target: no cap.
+  beside.left_speed = 7.0;
+  CHECK(SafetySpeedCap(set, target, st, {beside}, {}).Lowest() == INFINITY);
+  // Coming the other way (negative along the path): the map alone.
+  beside.left_speed = -8.0;
+  CHECK(SafetySpeedCap(set, target, st, {beside}, {}).Lowest() == Approx(v_map));
+}
+
 TEST_CASE("speed from safety: the cap at s is the tightest braking curve to the points ahead") {
   SafetySpeedSettings set;
   set.enabled = true;
