@@ -10,16 +10,12 @@
 
 namespace clearance::sim {
 
-SumoPerception::SumoPerception(double range, std::set<std::string> static_ids,
+SumoPerception::SumoPerception(std::set<std::string> static_ids,
                                std::map<std::string, std::pair<double, double>> person_size)
-    : range_(range), static_ids_(std::move(static_ids)), person_size_(std::move(person_size)) {}
+    : static_ids_(std::move(static_ids)), person_size_(std::move(person_size)) {}
 
-std::vector<ObservedObject> SumoPerception::Perceive(const State& ego) const {
-  const Point ego_xy = ego.head<2>();
+std::vector<ObservedObject> SumoPerception::Perceive() const {
   std::vector<ObservedObject> out;
-  auto keep = [&](ObservedObject o) {
-    if ((Point(o.box.x, o.box.y) - ego_xy).norm() <= range_) out.push_back(std::move(o));
-  };
   for (const std::string& id : libsumo::Vehicle::getIDList()) {
     if (id == kEgoId) continue;
     ObservedObject o;
@@ -29,8 +25,6 @@ std::vector<ObservedObject> SumoPerception::Perceive(const State& ego) const {
     const Point dir(std::cos(heading), std::sin(heading));
     o.box.length = libsumo::Vehicle::getLength(id);
     const Point centre = Point(front.x, front.y) - 0.5 * o.box.length * dir;
-    // Out of range: not asked for more (a city's traffic is mostly far away).
-    if ((centre - ego_xy).norm() > range_) continue;
     o.box.width = libsumo::Vehicle::getWidth(id);
     o.box.heading = heading;
     o.box.x = centre.x();
@@ -42,7 +36,7 @@ std::vector<ObservedObject> SumoPerception::Perceive(const State& ego) const {
                                                                          : ObjectClass::kCar;
     o.velocity = parked ? Point::Zero() : Point(libsumo::Vehicle::getSpeed(id) * dir);
     o.lane = libsumo::Vehicle::getLaneID(id);
-    keep(std::move(o));
+    out.push_back(std::move(o));
   }
   for (const std::string& id : libsumo::Person::getIDList()) {
     ObservedObject o;
@@ -59,7 +53,7 @@ std::vector<ObservedObject> SumoPerception::Perceive(const State& ego) const {
     o.velocity = o.is_static ? Point::Zero()
                              : Point(libsumo::Person::getSpeed(id) * Point(std::cos(heading), std::sin(heading)));
     o.lane = libsumo::Person::getLaneID(id);
-    keep(std::move(o));
+    out.push_back(std::move(o));
   }
   std::sort(out.begin(), out.end(), [](const ObservedObject& a, const ObservedObject& b) { return a.id < b.id; });
   return out;

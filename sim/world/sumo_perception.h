@@ -1,6 +1,5 @@
 #pragma once
-// Perception of the running SUMO: every vehicle and person but the ego within range, as
-// measured now (ObservedObject: class, oriented footprint, velocity, static flag, lane), sorted
+// Perception of the running SUMO: every vehicle and person but the ego, as measured now (ObservedObject: class, oriented footprint, velocity, static flag, lane), sorted
 // by id. Vehicles: SUMO's position is the front-bumper centre, converted to the footprint's
 // centre; parked vehicles (stop state bit 2, or parked by the scenario) are static, bicycles
 // cyclists. Persons: SUMO's position is taken as the footprint's centre (persons are under
@@ -13,21 +12,18 @@
 #include <vector>
 
 #include "observed_object.h"
-#include "vehicle_model.h"
 
 namespace clearance::sim {
 
 class SumoPerception {
  public:
   /// `static_ids`: agents the scenario placed for good; `person_size`: known person sizes.
-  SumoPerception(double range, std::set<std::string> static_ids,
-                 std::map<std::string, std::pair<double, double>> person_size);
+  SumoPerception(std::set<std::string> static_ids, std::map<std::string, std::pair<double, double>> person_size);
 
-  /// Every agent within `range` of the ego's rear axle `ego`.
-  std::vector<ObservedObject> Perceive(const State& ego) const;
+  /// Every agent now.
+  std::vector<ObservedObject> Perceive() const;
 
  private:
-  double range_;
   std::set<std::string> static_ids_;
   mutable std::map<std::string, std::pair<double, double>> person_size_;
 };

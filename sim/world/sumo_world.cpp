@@ -29,7 +29,11 @@ struct SumoWorld::Impl {
   SumoNetwork network;
   InsertedAgents agents;
   std::unique_ptr<SumoPerception> perception;
-  std::unique_ptr<SumoPerception> ground_truth;  ///< every agent at any distance (AllAgents)
+  // Every agent as SUMO has it after step `agents_step` (one query per step serves AllAgents,
+  // Perceive and the collision check).
+  mutable std::vector<ObservedObject> all_agents;
+  mutable long agents_step = -1;
+  long steps = 0;  ///< SUMO steps taken
   std::unique_ptr<SumoGui> gui;                  ///< with settings.gui.enabled
   EgoStart start;
   State commanded = State::Zero();
@@ -60,9 +64,28 @@ struct SumoWorld::Impl {
       throw std::runtime_error(fmt::format("SUMO failed at t = {:.2f} s: {}{}{}", libsumo::Simulation::getTime(),
                                            e.what(), said.empty() ? "" : "; ", said));
     }
+    ++steps;
     const std::string said = session.EndCapture();
     if (!said.empty()) std::cerr << "SUMO: " << said << '\n';
     if (draw) gui->AfterStep();
+  }
+
+  const std::vector<ObservedObject>& AllAgents() const {
+    if (agents_step != steps) {
+      all_agents = perception->Perceive();
+      agents_step = steps;
+    }
+    return all_agents;
+  }
+
+  // The agents within perception range of the rear axle `ego`, sorted by id.
+  std::vector<ObservedObject> Perceive(const State& ego) const {
+    const Point ego_xy = ego.head<2>();
+    std::vector<ObservedObject> out;
+    for (const ObservedObject& o : AllAgents()) {
+      if ((Point(o.box.x, o.box.y) - ego_xy).norm() <= settings.perception_range) out.push_back(o);
+    }
+    return out;
   }
 };
 
@@ -118,8 +141,7 @@ SumoWorld::SumoWorld(const Scenario& scenario, unsigned seed, const EgoFootprint
   // SUMO's own traffic runs from time 0; the scenario's agents and the ego come at traffic.begin.
   while (libsumo::Simulation::getTime() + 1e-9 < traffic.begin) m.StepSumo();
   m.agents = AddAgents(placement, libsumo::Simulation::getTime() + (settings.warmup_steps + 2) * settings.step_length);
-  m.perception = std::make_unique<SumoPerception>(settings.perception_range, m.agents.static_ids, m.agents.person_size);
-  m.ground_truth = std::make_unique<SumoPerception>(INFINITY, m.agents.static_ids, m.agents.person_size);
+  m.perception = std::make_unique<SumoPerception>(m.agents.static_ids, m.agents.person_size);
   for (int i = 0; i < settings.warmup_steps; ++i) m.StepSumo();
 
   m.start = AddEgo(placement, ego);
@@ -177,7 +199,7 @@ void SumoWorld::Step() {
                      {kGuiEgoColour.r, kGuiEgoColour.g, kGuiEgoColour.b, 90});
     std::vector<std::pair<std::string, ObjectClass>> ids;
     std::vector<OrientedBox> boxes;
-    for (const ObservedObject& o : Perceive(m.commanded)) {
+    for (const ObservedObject& o : m.Perceive(m.commanded)) {
       ids.push_back({o.id, o.object_class});
       boxes.push_back(o.box);
     }
@@ -192,15 +214,15 @@ void SumoWorld::Step() {
     if (c.victim == kEgoId) hits.insert(c.collider);
   }
   const OrientedBox ego_box = m.ego.At(m.commanded(kX), m.commanded(kY), m.commanded(kTheta));
-  for (const ObservedObject& o : Perceive(m.commanded)) {
+  for (const ObservedObject& o : m.Perceive(m.commanded)) {
     if (BoxesIntersect(ego_box, o.box)) hits.insert(o.id);
   }
   m.collisions.assign(hits.begin(), hits.end());
 }
 
-std::vector<ObservedObject> SumoWorld::Perceive(const State& ego) const { return impl_->perception->Perceive(ego); }
+std::vector<ObservedObject> SumoWorld::Perceive(const State& ego) const { return impl_->Perceive(ego); }
 
-std::vector<ObservedObject> SumoWorld::AllAgents() const { return impl_->ground_truth->Perceive(impl_->commanded); }
+std::vector<ObservedObject> SumoWorld::AllAgents() const { return impl_->AllAgents(); }
 
 void SumoWorld::ShowPlan(const std::vector<Stage>& stages, const std::vector<State>& predicted) {
   if (impl_->gui) impl_->gui->Plan(stages, predicted);
