@@ -1,6 +1,9 @@
 // Suite perturbations (docs/suites.md, "Perturbations"): read strictly, applied to every
 // scenario, recorded in the manifests, and summarized in the robustness table.
 
+#include <filesystem>
+#include <map>
+#include <set>
 #include <string>
 
 #include <catch2/catch.hpp>
@@ -162,4 +165,29 @@ TEST_CASE("perturbations: the committed robustness and delay-sweep suites read a
     CHECK(10.0 + s.ego.start_speed * s.duration < 230.0);
   }
   CHECK(compensated == 12);
+}
+
+namespace fs = std::filesystem;
+
+TEST_CASE("city suite: the committed file expands to distinct generated drives on the four city maps") {
+  const std::string dir = std::string(CLEARANCE_SOURCE_DIR) + "/scenarios/";
+  const std::vector<SuiteUnit> city = ExpandSuite(LoadSuiteFile(dir + "city_suite.yaml"));
+  REQUIRE(city.size() == 32);  // 64 runs with both variants, as its header says
+  std::set<unsigned> seeds;
+  std::map<std::string, int> maps;
+  for (const SuiteUnit& u : city) {
+    CAPTURE(u.name);
+    const Scenario& s = u.scenario;
+    CHECK(s.ego.route.empty());
+    CHECK(s.ego.random_route.length >= 1000.0);  // the issue's long drives
+    CHECK_FALSE(s.traffic.random_trips.empty());
+    CHECK(s.agents.empty());
+    seeds.insert(s.seed);
+    ++maps[fs::path(s.map).filename().string()];
+  }
+  CHECK(seeds.size() == city.size());  // every drive its own route and demand
+  CHECK(maps == std::map<std::string, int>{{"acosta.net.xml", 8},
+                                           {"acosta_lefthand.net.xml", 8},
+                                           {"braunschweig.net.xml", 8},
+                                           {"braunschweig_lefthand.net.xml", 8}});
 }
