@@ -15,12 +15,6 @@ namespace {
 // centimetres, and the clearance is a minimum.
 constexpr double kTrackingAllowance = 0.05;
 
-// Speed along the path of an object at arc length s (+ along the route).
-double AlongPath(const RoutePath& path, const ObservedObject& o, double s) {
-  const double th = path.At(s).theta;
-  return o.velocity.x() * std::cos(th) + o.velocity.y() * std::sin(th);
-}
-
 // The extent of `o` searched in [lo, hi], kept only if it lies beside the path there (outside
 // the window the projection sticks to the window's end).
 PathExtent BesideExtent(const RoutePath& path, const ObservedObject& o, double lo, double hi) {
@@ -138,7 +132,7 @@ bool OvertakeDecision::Free(const RoutePath& path, const PlannerSettings& settin
     const PathSample& p = path.SampleAt(x.s_mid());
     const double lo = side > 0 ? p.left_edge : p.right_far, hi = side > 0 ? p.left_far : p.right_edge;
     if (!(x.e_hi > lo && x.e_lo < hi)) continue;  // not in the neighbouring lane
-    const double v = ob.is_static ? 0.0 : AlongPath(path, ob, x.s_mid());
+    const double v = ob.is_static ? 0.0 : path.Along(x.s_mid(), ob.velocity);
     // Anything still beside or just behind the ego keeps the tube out of that lane (tube_builder.h).
     if (x.s_hi >= ego_rear - settings.tube.reach_free_distance && x.s_lo <= s0 + ego.front() +
                                                                             settings.tube.reach_free_distance) {
@@ -179,7 +173,7 @@ OvertakeManoeuvre OvertakeDecision::Update(const RoutePath& path, const PlannerS
     if (!x.valid) return false;
     c->id = ob.id;
     c->x = x;
-    c->speed = AlongPath(path, ob, x.s_mid());
+    c->speed = path.Along(x.s_mid(), ob.velocity);
     c->clearance = ob.object_class == ObjectClass::kCyclist ? o.cyclist_clearance : o.vehicle_clearance;
     return true;
   };

@@ -145,15 +145,13 @@ struct Planner::Impl {
       st.s = speed.s[k];
       st.left = sel.left;
       st.right = sel.right;
-      const double th = path.At(speed.s[k]).theta;
-      auto along = [&](const ObservedObject& o) { return o.velocity.x() * std::cos(th) + o.velocity.y() * std::sin(th); };
       if (sel.left_object >= 0) {
         st.left_class = objects[sel.left_object].object_class;
-        st.left_speed = along(objects[sel.left_object]);
+        st.left_speed = path.Along(speed.s[k], objects[sel.left_object].velocity);
       }
       if (sel.right_object >= 0) {
         st.right_class = objects[sel.right_object].object_class;
-        st.right_speed = along(objects[sel.right_object]);
+        st.right_speed = path.Along(speed.s[k], objects[sel.right_object].velocity);
       }
     }
   }

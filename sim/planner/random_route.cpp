@@ -28,6 +28,30 @@ double Turn(double from, double to) {
   return std::abs(d);
 }
 
+// Mean radius of a lane's turn: its length over its heading change (+∞ for a straight one).
+double MeanTurnRadius(const Polyline& shape) {
+  if (shape.size() < 3) return INFINITY;
+  const Point a = shape[1] - shape[0], b = shape[shape.size() - 1] - shape[shape.size() - 2];
+  const double turn = Turn(std::atan2(a.y(), a.x()), std::atan2(b.y(), b.x()));
+  return turn > 1e-6 ? PolylineLength(shape) / turn : INFINITY;
+}
+
+// The widest turn by which a car lane of `from` reaches edge `to` (+∞ without an internal lane).
+double WidestTurn(const RoadModel& road, const std::string& from, const std::string& to) {
+  double best = 0.0;
+  for (const std::string& l : road.edge_lanes.at(from)) {
+    const LaneGeometry& lane = road.lanes.at(l);
+    if (!IsCarLane(lane)) continue;
+    for (size_t i = 0; i < lane.successors.size(); ++i) {
+      const auto next = road.lanes.find(lane.successors[i]);
+      if (next == road.lanes.end() || next->second.edge != to || !IsCarLane(next->second)) continue;
+      const auto via = i < lane.via.size() ? road.lanes.find(lane.via[i]) : road.lanes.end();
+      best = std::max(best, via == road.lanes.end() ? INFINITY : MeanTurnRadius(via->second.shape));
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 std::vector<std::string> RandomRoute(const RoadModel& road, const RandomRouteRequest& req) {
@@ -55,7 +79,10 @@ std::vector<std::string> RandomRoute(const RoadModel& road, const RandomRouteReq
       if (it == edges.end()) continue;
       // Not back the way it came: a U-turn ends near where this edge started, heading back.
       const bool back = (it->second.end - e.start).norm() < 20.0 && Turn(e.heading_out, it->second.heading_in) > 2.5;
-      if (!back) e.next.push_back(n);
+      if (back) continue;
+      // Not a turn the car cannot steer (req.min_turn_radius).
+      if (req.min_turn_radius > 0.0 && WidestTurn(road, id, n) < req.min_turn_radius) continue;
+      e.next.push_back(n);
     }
   }
   std::vector<std::string> starts;

@@ -2,7 +2,8 @@
 // A random route for the ego (scenario key ego.random_route): from a seed, a walk over the car
 // network that starts on a long enough edge, takes at each junction one of the edges a car lane
 // leads to (uniformly, never back the way it came — no U-turns — and never onto an edge it has
-// already driven), and stops once it is at least `length` long; a walk that runs into a dead
+// already driven, nor through a junction whose internal lane turns tighter than
+// `min_turn_radius` on average), and stops once it is at least `length` long; a walk that runs into a dead
 // end, or whose lane changes the lane plan cannot fit (lane_chain.h), is thrown away and the
 // next one drawn. Deterministic: edges in id order, draws from DeterministicRng.
 
@@ -21,6 +22,9 @@ struct RandomRouteRequest {
   std::uint32_t seed = 1;
   LanePlanOptions lanes;           ///< how the lane plan will drive it
   int attempts = 500;              ///< walks drawn before giving up
+  /// Turns are taken only through an internal lane whose mean radius (length / heading change)
+  /// is at least this [m]; 0: any turn.
+  double min_turn_radius = 0.0;
 };
 
 /// The route's edges. InputError "ego.random_route: no route of at least L m found ..." when

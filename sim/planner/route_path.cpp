@@ -394,6 +394,11 @@ ReferencePose RoutePath::At(double s) const {
   return r;
 }
 
+double RoutePath::Along(double s, const Point& v) const {
+  const double th = At(s).theta;
+  return v.x() * std::cos(th) + v.y() * std::sin(th);
+}
+
 double RoutePath::Project(const Point& p, double s_lo, double s_hi) const {
   const int last = static_cast<int>(samples_.size()) - 1;
   const int i0 = std::clamp(SampleIndex(s_lo) - 1, 0, last - 1);

@@ -103,6 +103,8 @@ class RoutePath {
 
   /// Pose on the path at arc length s (clamped to [0, total_length]), linearly interpolated.
   ReferencePose At(double s) const;
+  /// The component of velocity v along the path's heading at s (+ along the route) [m/s].
+  double Along(double s, const Point& v) const;
   /// The sample nearest to arc length s.
   const PathSample& SampleAt(double s) const;
   int SampleIndex(double s) const;

@@ -33,8 +33,7 @@ bool LaneChangeRefused(const RoutePath& path, const PathLaneChange& lc, const Pl
     if (std::abs(along) > 0.5 * o.box.length + 1.0) continue;
     const double e_c = 0.5 * (x.e_lo + x.e_hi);
     if (std::abs(e_c - lc.TargetOffset(x.s_mid())) > 0.5 * lc.to_width) continue;  // not in the target lane
-    const double th = path.At(x.s_mid()).theta;
-    const double v_o = std::max(0.0, o.velocity.x() * std::cos(th) + o.velocity.y() * std::sin(th));
+    const double v_o = std::max(0.0, path.Along(x.s_mid(), o.velocity));
     const double lo = x.s_lo + v_o * t_e, hi = x.s_hi + v_o * t_e;
     if (lo >= ego_front) {
       if (lo - ego_front < LaneChangeRequiredGap(speed, v_o, b, settings.lane_change)) return true;
@@ -90,8 +89,7 @@ double PinchYieldStop(const RoutePath& path, const PlannerSettings& settings, co
       const ObservedObject& v = objects[j];
       const PathExtent& y = ext[j][0];
       if (v.is_static || v.object_class == ObjectClass::kPedestrian || !y.valid) continue;
-      const double th = path.At(y.s_mid()).theta;
-      const double v_along = v.velocity.x() * std::cos(th) + v.velocity.y() * std::sin(th);
+      const double v_along = path.Along(y.s_mid(), v.velocity);
       if (v_along > -0.5 || y.s_hi < body_lo) continue;  // not coming, or already past
       // Beside the object on the side the ego shifts to, too close to it to pass both.
       const double gap = o < 0.0 ? x.e_lo - y.e_hi : y.e_lo - x.e_hi;
@@ -230,10 +228,7 @@ SpeedPlan PlanSpeed(const RoutePath& path, const PathSpeedLimit& limit, const Pl
       const PathExtent& x = ext[i][k];
       if (!in_corridor(x, s_k, corridor_of(o)) || x.s_hi <= s_k || x.s_lo > s_k + settings.static_lookahead) continue;
       double v_l = 0.0;
-      if (!o.is_static) {
-        const double th = path.At(x.s_mid()).theta;
-        v_l = std::max(0.0, o.velocity.x() * std::cos(th) + o.velocity.y() * std::sin(th));
-      }
+      if (!o.is_static) v_l = std::max(0.0, path.Along(x.s_mid(), o.velocity));
       const double gap = x.s_lo - (s_k + front);
       const double D = std::max(0.0, gap - settings.standstill_gap + v_l * v_l / (2.0 * b));
       const double bT = b * settings.time_gap;

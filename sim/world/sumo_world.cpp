@@ -21,6 +21,9 @@
 
 namespace clearance::sim {
 
+// Generated routes turn only where the car's curvature bound leaves this margin (RandomRoute).
+constexpr double kTurnRadiusMargin = 1.25;
+
 struct SumoWorld::Impl {
   Scenario scenario;  ///< as run: ego.route generated when ego.random_route asks for it
   SumoWorldSettings settings;
@@ -111,6 +114,10 @@ SumoWorld::SumoWorld(const Scenario& scenario, unsigned seed, const EgoFootprint
     request.min_first_edge = scenario.ego.start_pos + 2.0 * ego.front();
     request.seed = scenario.seed;
     request.lanes = LanePlanOptions{scenario.ego.start_pos, scenario.planner.target_speed, scenario.planner.lane_change};
+    // Junction turns the car can steer with some margin: through a mean radius of 1.25 / κ_max
+    // (an internal lane of 5.2 m mean radius was not drivable at κ_max = 0.2 1/m).
+    const double kappa = std::min(scenario.controller.vehicle.kappa_max, -scenario.controller.vehicle.kappa_min);
+    if (kappa > 0.0) request.min_turn_radius = kTurnRadiusMargin / kappa;
     try {
       m.scenario.ego.route = RandomRoute(m.network.road, request);
     } catch (const InputError& e) {

@@ -10,6 +10,7 @@
 
 using namespace clearance;
 using namespace clearance::sim;
+using clearance::testing::LJunction;
 using clearance::testing::TwoLaneApproach;
 
 TEST_CASE("random route: a drivable walk of the requested length, the same for the same seed", "[unit]") {
@@ -33,4 +34,18 @@ TEST_CASE("random route: none long enough is an input error naming ego.random_ro
   request.length = 80.0;
   request.min_first_edge = 60.0;  // no edge long enough to start on
   CHECK_THROWS_WITH(RandomRoute(road, request), Catch::Contains("ego.random_route: no edge of at least 60 m"));
+}
+
+TEST_CASE("random route: no turn through a junction tighter than min_turn_radius", "[unit]") {
+  // An L: 50 m, a quarter-circle junction lane of the given radius, 80 m.
+  RandomRouteRequest request;
+  request.length = 100.0;
+  request.min_turn_radius = 6.25;
+  request.attempts = 20;
+  const std::vector<std::string> wide = RandomRoute(LJunction(true, +1.0, 20.0), request);
+  CHECK(wide == std::vector<std::string>{"AJ", "JB"});
+  // Its only turn refused, the L has nowhere to go.
+  CHECK_THROWS_WITH(RandomRoute(LJunction(true, +1.0, 4.0), request), Catch::Contains("ego.random_route: no "));
+  request.min_turn_radius = 0.0;  // any turn
+  CHECK(RandomRoute(LJunction(true, +1.0, 4.0), request) == wide);
 }
