@@ -1,9 +1,10 @@
 #pragma once
-// Perception of the running SUMO: every vehicle and person but the ego, as measured now (ObservedObject: class, oriented footprint, velocity, static flag, lane), sorted
-// by id. Vehicles: SUMO's position is the front-bumper centre, converted to the footprint's
-// centre; parked vehicles (stop state bit 2, or parked by the scenario) are static, bicycles
-// cyclists. Persons: SUMO's position is taken as the footprint's centre (persons are under
-// 0.5 m long); their sizes are read once (SUMO 1.15 reports them under the vType id).
+// Perception of the running SUMO: every vehicle and person but the ego, as measured now
+// (ObservedObject: class, oriented footprint, velocity, static flag, lane), sorted by id.
+// Vehicles: SUMO's position is the front-bumper centre, converted to the footprint's centre;
+// parked vehicles (stop state bit 2, or parked by the scenario) are static, bicycles cyclists.
+// Persons: SUMO's position is taken as the footprint's centre (persons are under 0.5 m long);
+// their sizes are read once (SUMO 1.15 reports them under the vType id).
 
 #include <map>
 #include <set>

@@ -221,7 +221,7 @@ void SumoWorld::Step() {
     if (c.victim == kEgoId) hits.insert(c.collider);
   }
   const OrientedBox ego_box = m.ego.At(m.commanded(kX), m.commanded(kY), m.commanded(kTheta));
-  for (const ObservedObject& o : m.Perceive(m.commanded)) {
+  for (const ObservedObject& o : m.AllAgents()) {
     if (BoxesIntersect(ego_box, o.box)) hits.insert(o.id);
   }
   m.collisions.assign(hits.begin(), hits.end());
