@@ -28,6 +28,25 @@ double Turn(double from, double to) {
   return std::abs(d);
 }
 
+// The junction path that starts with internal lane `via`: SUMO splits a turn that waits inside
+// the junction (an internal junction) into two internal lanes, the second being the first's `via`.
+Polyline JunctionShape(const RoadModel& road, const std::string& via) {
+  Polyline shape;
+  std::string lane = via;
+  for (int piece = 0; piece < 4 && !lane.empty(); ++piece) {  // no SUMO junction chains more
+    const auto it = road.lanes.find(lane);
+    if (it == road.lanes.end()) break;
+    const Polyline& part = it->second.shape;
+    shape.insert(shape.end(), part.begin() + (shape.empty() || part.empty() ? 0 : 1), part.end());
+    lane.clear();
+    for (const std::string& next : it->second.via) {
+      const auto n = road.lanes.find(next);
+      if (n != road.lanes.end() && n->second.internal) lane = next;
+    }
+  }
+  return shape;
+}
+
 // Mean radius of a lane's turn: its length over its heading change (+∞ for a straight one).
 double MeanTurnRadius(const Polyline& shape) {
   if (shape.size() < 3) return INFINITY;
@@ -46,7 +65,7 @@ double WidestTurn(const RoadModel& road, const std::string& from, const std::str
       const auto next = road.lanes.find(lane.successors[i]);
       if (next == road.lanes.end() || next->second.edge != to || !IsCarLane(next->second)) continue;
       const auto via = i < lane.via.size() ? road.lanes.find(lane.via[i]) : road.lanes.end();
-      best = std::max(best, via == road.lanes.end() ? INFINITY : MeanTurnRadius(via->second.shape));
+      best = std::max(best, via == road.lanes.end() ? INFINITY : MeanTurnRadius(JunctionShape(road, via->first)));
     }
   }
   return best;

@@ -22,8 +22,9 @@ struct RandomRouteRequest {
   std::uint32_t seed = 1;
   LanePlanOptions lanes;           ///< how the lane plan will drive it
   int attempts = 500;              ///< walks drawn before giving up
-  /// Turns are taken only through an internal lane whose mean radius (length / heading change)
-  /// is at least this [m]; 0: any turn.
+  /// Turns are taken only through a junction path (its internal lane, or the two SUMO splits it
+  /// into at an internal junction) whose mean radius (length / heading change) is at least
+  /// this [m]; 0: any turn.
   double min_turn_radius = 0.0;
 };
 

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 #include <string>
+#include <vector>
 
 #include "errors.h"
 #include "planner_fixtures.h"
@@ -48,4 +49,31 @@ TEST_CASE("random route: no turn through a junction tighter than min_turn_radius
   CHECK_THROWS_WITH(RandomRoute(LJunction(true, +1.0, 4.0), request), Catch::Contains("ego.random_route: no "));
   request.min_turn_radius = 0.0;  // any turn
   CHECK(RandomRoute(LJunction(true, +1.0, 4.0), request) == wide);
+}
+
+TEST_CASE("random route: a turn SUMO splits at an internal junction is judged as a whole", "[unit]") {
+  // The 4 m turn behind a straight 2 m internal lane (SUMO's internal junction, e.g. where a
+  // turning car waits for oncoming traffic): the first piece alone looks straight.
+  RoadModel road = LJunction(true, +1.0, 4.0);
+  LaneGeometry stub;
+  stub.id = ":J_1_0";
+  stub.edge = ":J_1";
+  stub.internal = true;
+  stub.shape = {Point(48, 0), Point(50, 0)};
+  stub.via = {":J_0_0"};
+  for (auto& [id, lane] : road.lanes) {
+    if (lane.via == std::vector<std::string>{":J_0_0"}) {  // the car lane of AJ
+      stub.successors = lane.successors;
+      lane.via = {stub.id};
+    }
+  }
+  REQUIRE(stub.successors.size() == 1);
+  road.lanes[stub.id] = stub;
+  RandomRouteRequest request;
+  request.length = 100.0;
+  request.min_turn_radius = 6.25;
+  request.attempts = 20;
+  CHECK_THROWS_WITH(RandomRoute(road, request), Catch::Contains("ego.random_route: no "));
+  request.min_turn_radius = 4.0;  // the whole path: 2 m + a 6.3 m quarter circle over π/2, 5.3 m
+  CHECK(RandomRoute(road, request) == std::vector<std::string>{"AJ", "JB"});
 }
