@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -119,6 +120,12 @@ ClosedLoopResult RunClosedLoop(const Scenario& scenario, World& world, const Clo
   timing.setup = Seconds(setup_start, Clock::now());
   result.end_reason = "duration";
 
+  // Where and when the ego last went off the world's lanes, while it is off them.
+  struct OffNetwork {
+    double time, x, y;
+  };
+  std::optional<OffNetwork> off_network_since;
+
   Clock::time_point t = Clock::now();
   std::vector<ObservedObject> truth = world.Perceive(state);
   std::vector<ObservedObject> objects = object_sensor.Sense(truth, state);
@@ -179,10 +186,15 @@ ClosedLoopResult RunClosedLoop(const Scenario& scenario, World& world, const Clo
     const Clock::time_point t_perceive = Clock::now();
     timing.world += Seconds(t_world, t_perceive);
 
-    if (!world.EgoOnNetwork()) {
+    if (world.EgoOnNetwork()) {
+      off_network_since.reset();
+    } else if (!off_network_since) {
+      off_network_since = OffNetwork{world.time(), state(kX), state(kY)};
+    } else if (world.time() - off_network_since->time > kOffNetworkGrace - 1e-9) {
       throw std::runtime_error(fmt::format(
-          "{}: the ego left the network at t = {:.2f} s, rear axle at ({:.2f}, {:.2f}); check ego.route",
-          scenario.source, world.time(), state(kX), state(kY)));
+          "{}: the ego left the network at t = {:.2f} s, rear axle at ({:.2f}, {:.2f}), and stayed off it for {} s; "
+          "check ego.route",
+          scenario.source, off_network_since->time, off_network_since->x, off_network_since->y, kOffNetworkGrace));
     }
     truth = world.Perceive(state);
     objects = object_sensor.Sense(truth, state);

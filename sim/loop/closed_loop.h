@@ -21,6 +21,11 @@
 
 namespace clearance::sim {
 
+/// How long the ego may be off the world's lanes before the run ends with "the ego left the
+/// network" [s]. SUMO's moveToXY finds no lane for a step or two at some junction boundaries
+/// while the ego is on the road; meanwhile SUMO's agents do not see it.
+constexpr double kOffNetworkGrace = 1.0;
+
 struct ClosedLoopOptions {
   std::string record_problems_dir;  ///< "" = none; else step_000000.json, ... are written here
   double step_length = 0.05;        ///< control period Ts = the world's step [s]
@@ -49,7 +54,7 @@ struct ClosedLoopResult {
 
 /// Runs `scenario` as configured (its biasing flag and solver) in `world`, which was started
 /// from the same scenario. InputError for bad scenario content; std::runtime_error when the
-/// ego leaves the network.
+/// ego leaves the network (is off it for longer than kOffNetworkGrace).
 ClosedLoopResult RunClosedLoop(const Scenario& scenario, World& world, const ClosedLoopOptions& options = {});
 
 }  // namespace clearance::sim

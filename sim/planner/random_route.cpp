@@ -47,25 +47,50 @@ Polyline JunctionShape(const RoadModel& road, const std::string& via) {
   return shape;
 }
 
-// Mean radius of a lane's turn: its length over its heading change (+∞ for a straight one).
-double MeanTurnRadius(const Polyline& shape) {
-  if (shape.size() < 3) return INFINITY;
-  const Point a = shape[1] - shape[0], b = shape[shape.size() - 1] - shape[shape.size() - 2];
-  const double turn = Turn(std::atan2(a.y(), a.x()), std::atan2(b.y(), b.x()));
-  return turn > 1e-6 ? PolylineLength(shape) / turn : INFINITY;
+// The tightest radius along a junction path as the planner's smoothing sees it: the largest
+// heading change within any stretch of `window` arc length, over `window` (∞ when straight).
+// `shape` runs from the incoming lane's last segment to the outgoing lane's first, so the
+// corners where the junction path meets them count too.
+double TightestTurnRadius(const Polyline& shape, double window) {
+  std::vector<double> s, turn;  // arc length and heading change at each interior vertex
+  double arc = 0.0;
+  for (size_t i = 1; i + 1 < shape.size(); ++i) {
+    const Point a = shape[i] - shape[i - 1], b = shape[i + 1] - shape[i];
+    arc += a.norm();
+    if (a.norm() < 1e-9 || b.norm() < 1e-9) continue;
+    double d = std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x());
+    while (d > kPi) d -= 2 * kPi;
+    while (d < -kPi) d += 2 * kPi;
+    s.push_back(arc);
+    turn.push_back(d);
+  }
+  double sharpest = 0.0;
+  for (size_t i = 0; i < s.size(); ++i) {
+    double sum = 0.0;
+    for (size_t j = i; j < s.size() && s[j] <= s[i] + window; ++j) sum += turn[j];
+    sharpest = std::max(sharpest, std::abs(sum));
+  }
+  return sharpest > 1e-9 ? window / sharpest : INFINITY;
 }
 
 // The widest turn by which a car lane of `from` reaches edge `to` (+∞ without an internal lane).
-double WidestTurn(const RoadModel& road, const std::string& from, const std::string& to) {
+double WidestTurn(const RoadModel& road, const std::string& from, const std::string& to, double window) {
   double best = 0.0;
   for (const std::string& l : road.edge_lanes.at(from)) {
     const LaneGeometry& lane = road.lanes.at(l);
-    if (!IsCarLane(lane)) continue;
+    if (!IsCarLane(lane) || lane.shape.size() < 2) continue;
     for (size_t i = 0; i < lane.successors.size(); ++i) {
       const auto next = road.lanes.find(lane.successors[i]);
       if (next == road.lanes.end() || next->second.edge != to || !IsCarLane(next->second)) continue;
       const auto via = i < lane.via.size() ? road.lanes.find(lane.via[i]) : road.lanes.end();
-      best = std::max(best, via == road.lanes.end() ? INFINITY : MeanTurnRadius(JunctionShape(road, via->first)));
+      if (via == road.lanes.end()) {
+        best = INFINITY;
+        continue;
+      }
+      Polyline shape = {lane.shape[lane.shape.size() - 2], lane.shape.back()};
+      for (const Point& p : JunctionShape(road, via->first)) shape.push_back(p);
+      if (next->second.shape.size() >= 2) shape.push_back(next->second.shape[1]);
+      best = std::max(best, TightestTurnRadius(shape, window));
     }
   }
   return best;
@@ -100,7 +125,7 @@ std::vector<std::string> RandomRoute(const RoadModel& road, const RandomRouteReq
       const bool back = (it->second.end - e.start).norm() < 20.0 && Turn(e.heading_out, it->second.heading_in) > 2.5;
       if (back) continue;
       // Not a turn the car cannot steer (req.min_turn_radius).
-      if (req.min_turn_radius > 0.0 && WidestTurn(road, id, n) < req.min_turn_radius) continue;
+      if (req.min_turn_radius > 0.0 && WidestTurn(road, id, n, req.turn_window) < req.min_turn_radius) continue;
       e.next.push_back(n);
     }
   }

@@ -2,10 +2,10 @@
 // A random route for the ego (scenario key ego.random_route): from a seed, a walk over the car
 // network that starts on a long enough edge, takes at each junction one of the edges a car lane
 // leads to (uniformly, never back the way it came — no U-turns — and never onto an edge it has
-// already driven, nor through a junction whose internal lane turns tighter than
-// `min_turn_radius` on average), and stops once it is at least `length` long; a walk that runs into a dead
-// end, or whose lane changes the lane plan cannot fit (lane_chain.h), is thrown away and the
-// next one drawn. Deterministic: edges in id order, draws from DeterministicRng.
+// already driven, nor through a junction whose path turns tighter than `min_turn_radius`
+// anywhere), and stops once it is at least `length` long; a walk that runs into a dead end, or
+// whose lane changes the lane plan cannot fit (lane_chain.h), is thrown away and the next one
+// drawn. Deterministic: edges in id order, draws from DeterministicRng.
 
 #include <cstdint>
 #include <string>
@@ -23,9 +23,11 @@ struct RandomRouteRequest {
   LanePlanOptions lanes;           ///< how the lane plan will drive it
   int attempts = 500;              ///< walks drawn before giving up
   /// Turns are taken only through a junction path (its internal lane, or the two SUMO splits it
-  /// into at an internal junction) whose mean radius (length / heading change) is at least
-  /// this [m]; 0: any turn.
+  /// into at an internal junction) whose tightest radius is at least this [m]: the largest
+  /// heading change within `turn_window` of arc length (corners where the path meets the two
+  /// lanes included), over `turn_window`. 0: any turn.
   double min_turn_radius = 0.0;
+  double turn_window = 4.0;  ///< [m]; the planner's smoothing_length
 };
 
 /// The route's edges. InputError "ego.random_route: no route of at least L m found ..." when

@@ -114,10 +114,12 @@ SumoWorld::SumoWorld(const Scenario& scenario, unsigned seed, const EgoFootprint
     request.min_first_edge = scenario.ego.start_pos + 2.0 * ego.front();
     request.seed = scenario.seed;
     request.lanes = LanePlanOptions{scenario.ego.start_pos, scenario.planner.target_speed, scenario.planner.lane_change};
-    // Junction turns the car can steer with some margin: through a mean radius of 1.25 / κ_max
-    // (an internal lane of 5.2 m mean radius was not drivable at κ_max = 0.2 1/m).
+    // Junction turns the car can steer with some margin: nowhere tighter than 1.25 / κ_max over
+    // the path's smoothing window (an internal lane of 5.2 m mean radius, and a 6.9 m one with a
+    // 3.5 m corner, were not drivable at κ_max = 0.2 1/m).
     const double kappa = std::min(scenario.controller.vehicle.kappa_max, -scenario.controller.vehicle.kappa_min);
     if (kappa > 0.0) request.min_turn_radius = kTurnRadiusMargin / kappa;
+    request.turn_window = std::max(scenario.planner.path.smoothing_length, 2.0 * scenario.planner.path.spacing);
     try {
       m.scenario.ego.route = RandomRoute(m.network.road, request);
     } catch (const InputError& e) {

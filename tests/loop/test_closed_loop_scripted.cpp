@@ -60,7 +60,9 @@ class ScriptedWorld final : public World {
     return out;
   }
   std::vector<std::string> EgoCollisions() const override { return collisions_; }
-  bool EgoOnNetwork() const override { return std::abs(ego_(kY)) < off_network_y; }
+  bool EgoOnNetwork() const override {
+    return std::abs(ego_(kY)) < off_network_y && !(t_ > off_network_from - 1e-9 && t_ < off_network_until - 1e-9);
+  }
   // Every agent, plus one far away that perception does not report (beyond any range).
   std::vector<ObservedObject> AllAgents() const override {
     std::vector<ObservedObject> all = Perceive(ego_);
@@ -78,6 +80,7 @@ class ScriptedWorld final : public World {
   }
 
   int steps = 0;
+  double off_network_from = 0.0, off_network_until = 0.0;  // off the network for t in [from, until)
   int plans = 0, plan_stages = 0, predicted_states = 0;
   double off_network_y = 10.0;
 
@@ -152,6 +155,20 @@ TEST_CASE("scripted world: an ego that leaves the network ends the run with an e
   ScriptedWorld world(StraightStreet(true, 200.0), StartAt(10.0, 1.6), 8.0, {});
   world.off_network_y = 0.5;  // the lane centre (y = 1.6) is already "off the network"
   CHECK_THROWS_WITH(RunClosedLoop(StreetScenario(false), world), Catch::Contains("the ego left the network"));
+}
+
+TEST_CASE("scripted world: the ego may be off the network for up to kOffNetworkGrace, not longer") {
+  for (const double off : {kOffNetworkGrace - 0.05, kOffNetworkGrace + 0.05}) {
+    ScriptedWorld world(StraightStreet(true, 200.0), StartAt(10.0, 1.6), 8.0, {});
+    world.off_network_from = 2.0;
+    world.off_network_until = 2.0 + off;
+    if (off < kOffNetworkGrace) {
+      CHECK(RunClosedLoop(StreetScenario(false), world).end_reason == "route_end");
+    } else {
+      CHECK_THROWS_WITH(RunClosedLoop(StreetScenario(false), world),
+                        Catch::Contains("the ego left the network at t = 2.00 s"));
+    }
+  }
 }
 
 TEST_CASE("scripted world: a collision reported by the world is recorded") {

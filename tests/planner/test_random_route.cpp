@@ -52,14 +52,16 @@ TEST_CASE("random route: no turn through a junction tighter than min_turn_radius
 }
 
 TEST_CASE("random route: a turn SUMO splits at an internal junction is judged as a whole", "[unit]") {
-  // The 4 m turn behind a straight 2 m internal lane (SUMO's internal junction, e.g. where a
-  // turning car waits for oncoming traffic): the first piece alone looks straight.
+  // The 4 m turn split at an internal junction (e.g. where a turning car waits for oncoming
+  // traffic) after its first segment: the first piece alone looks straight.
   RoadModel road = LJunction(true, +1.0, 4.0);
+  LaneGeometry& turn = road.lanes.at(":J_0_0");
   LaneGeometry stub;
   stub.id = ":J_1_0";
   stub.edge = ":J_1";
   stub.internal = true;
-  stub.shape = {Point(48, 0), Point(50, 0)};
+  stub.shape = {turn.shape[0], turn.shape[1]};
+  turn.shape.erase(turn.shape.begin());
   stub.via = {":J_0_0"};
   for (auto& [id, lane] : road.lanes) {
     if (lane.via == std::vector<std::string>{":J_0_0"}) {  // the car lane of AJ
@@ -74,6 +76,23 @@ TEST_CASE("random route: a turn SUMO splits at an internal junction is judged as
   request.min_turn_radius = 6.25;
   request.attempts = 20;
   CHECK_THROWS_WITH(RandomRoute(road, request), Catch::Contains("ego.random_route: no "));
-  request.min_turn_radius = 4.0;  // the whole path: 2 m + a 6.3 m quarter circle over π/2, 5.3 m
+  request.min_turn_radius = 3.5;
+  CHECK(RandomRoute(road, request) == std::vector<std::string>{"AJ", "JB"});
+}
+
+TEST_CASE("random route: a junction path with a corner is refused though its mean radius is wide", "[unit]") {
+  // The 20 m quarter circle drawn with 3 points: mean radius 19.5 m, but a 45° corner at its
+  // middle (and 22.5° where it meets the lanes, 15 m away): 4 m / 0.785 = 5.1 m as a 4 m
+  // smoothing window sees it.
+  RandomRouteRequest request;
+  request.length = 100.0;
+  request.min_turn_radius = 6.25;
+  request.attempts = 20;
+  const RoadModel road = LJunction(true, +1.0, 20.0, 3);
+  CHECK_THROWS_WITH(RandomRoute(road, request), Catch::Contains("ego.random_route: no "));
+  request.min_turn_radius = 5.0;
+  CHECK(RandomRoute(road, request) == std::vector<std::string>{"AJ", "JB"});
+  request.min_turn_radius = 6.25;
+  request.turn_window = 8.0;  // a path smoothed over 8 m: 10.2 m
   CHECK(RandomRoute(road, request) == std::vector<std::string>{"AJ", "JB"});
 }
