@@ -1,5 +1,6 @@
 #include "sumo_ego.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -45,16 +46,20 @@ EgoStart AddEgo(const ScenarioPlacement& placement, const EgoFootprint& footprin
   return start;
 }
 
-void CheckEgoInserted(const ScenarioPlacement& placement, const std::string& sumo_said) {
-  for (const std::string& id : libsumo::Vehicle::getIDList()) {
-    if (id == kEgoId) return;
-  }
+bool EgoInserted() {
+  const std::vector<std::string> ids = libsumo::Vehicle::getIDList();
+  return std::find(ids.begin(), ids.end(), kEgoId) != ids.end();
+}
+
+void CheckEgoInserted(const ScenarioPlacement& placement, const std::string& sumo_said, double waited) {
+  if (EgoInserted()) return;
   const EgoConfig& e = placement.scenario().ego;
   placement.Fail("ego.start_pos",
                  fmt::format("SUMO could not insert the ego at start_pos {} m of edge '{}' with ego.start_speed {} m/s "
-                             "(too fast to stop before a junction ahead, or no room there){}{}",
-                             e.start_pos, e.route.front(), e.start_speed, sumo_said.empty() ? "" : "; SUMO: ",
-                             sumo_said));
+                             "(too fast to stop before a junction ahead, or no room there){}{}{}",
+                             e.start_pos, e.route.front(), e.start_speed,
+                             waited > 0.0 ? fmt::format(", retrying for {} s", waited) : "",
+                             sumo_said.empty() ? "" : "; SUMO: ", sumo_said));
 }
 
 void MoveEgo(const State& pose, double speed, const EgoFootprint& footprint, double match_range,

@@ -23,10 +23,14 @@ struct EgoStart {
 /// the ego to SUMO (it appears with the next step). InputError naming the field otherwise.
 EgoStart AddEgo(const ScenarioPlacement& placement, const EgoFootprint& footprint);
 
+/// Whether SUMO has inserted the ego (it is in the simulation).
+bool EgoInserted();
+
 /// After the insertion step: InputError naming ego.start_pos / ego.start_speed when SUMO did
 /// not insert the ego (e.g. too fast for a junction ahead, or no room at the start).
-/// `sumo_said`: what SUMO printed during the insertion step (its reason), appended to the message.
-void CheckEgoInserted(const ScenarioPlacement& placement, const std::string& sumo_said = "");
+/// `sumo_said`: what SUMO printed during the insertion step (its reason), appended to the message;
+/// `waited`: how long the caller let SUMO retry [s].
+void CheckEgoInserted(const ScenarioPlacement& placement, const std::string& sumo_said = "", double waited = 0.0);
 
 /// Places the ego's rear axle at `pose` with speed `speed` for the next step; `lane` (optional)
 /// is the planner's route lane, given to SUMO as the edge and lane hint of its map matching.

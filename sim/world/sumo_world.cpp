@@ -23,6 +23,8 @@ namespace clearance::sim {
 
 // Generated routes turn only where the car's curvature bound leaves this margin (RandomRoute).
 constexpr double kTurnRadiusMargin = 1.25;
+// With a traffic block, how long SUMO may retry inserting the ego when its start is taken [s].
+constexpr double kEgoDepartureWait = 30.0;
 
 struct SumoWorld::Impl {
   Scenario scenario;  ///< as run: ego.route generated when ego.random_route asks for it
@@ -134,8 +136,9 @@ SumoWorld::SumoWorld(const Scenario& scenario, unsigned seed, const EgoFootprint
   if (!traffic.empty()) {
     for (const std::string& f : traffic.additional_files) extra[1] += "," + f;
     std::vector<std::string> routes = traffic.route_files;
-    // Departures of generated demand until the run's end (and the last warm-up steps).
-    const double end = traffic.begin + scenario.duration + (settings.warmup_steps + 2) * settings.step_length;
+    // Departures of generated demand until the run's latest end (warm-up, a delayed departure).
+    const double end =
+        traffic.begin + scenario.duration + (settings.warmup_steps + 2) * settings.step_length + kEgoDepartureWait;
     for (const std::string& f : GeneratedDemand(m.scenario, scenario.map, end)) routes.push_back(f);
     if (!routes.empty()) {
       std::string list;
@@ -162,7 +165,13 @@ SumoWorld::SumoWorld(const Scenario& scenario, unsigned seed, const EgoFootprint
   PlaceStanding(m.agents);
   libsumo::Simulation::step();
   const std::string sumo_said = m.session.EndCapture();
-  CheckEgoInserted(placement, sumo_said);
+  // With SUMO's own traffic the start can be taken (a queue, a car parking): like SUMO's own
+  // vehicles, the ego then departs once there is room, up to kEgoDepartureWait later.
+  double waited = 0.0;
+  if (!traffic.empty()) {
+    for (; !EgoInserted() && waited < kEgoDepartureWait - 1e-9; waited += settings.step_length) m.StepSumo();
+  }
+  CheckEgoInserted(placement, sumo_said, waited);
   if (!sumo_said.empty()) std::cerr << "SUMO: " << sumo_said << '\n';
   MoveEgo(m.commanded, m.commanded_speed, ego, settings.perception_range);
   m.StepSumo();

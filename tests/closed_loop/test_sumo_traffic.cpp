@@ -114,3 +114,27 @@ TEST_CASE("closed loop: generated demand and a generated ego route on Braunschwe
   CHECK(m.collisions == 0);
   CHECK(m.max_tube_violation <= 0.05);
 }
+
+TEST_CASE("closed loop: with SUMO traffic the ego departs once its taken start is free", "[closed_loop]") {
+  // A car of the route file stands where the ego starts and pulls away: SUMO cannot insert the
+  // ego at first (without the retry: "ego.start_pos: SUMO could not insert the ego").
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "clearance-test-departure";
+  std::filesystem::create_directories(dir);
+  const std::string routes = (dir / "blocker.rou.xml").string();
+  std::ofstream(routes) << "<routes>\n  <vehicle id=\"blocker\" depart=\"0\" departLane=\"2\" departPos=\"16\" "
+                           "departSpeed=\"0\">\n    <route edges=\"WM ME\"/>\n  </vehicle>\n</routes>\n";
+  const std::string file = (dir / "scenario.yaml").string();
+  std::ofstream(file) << "version: 1\nmap: " CLEARANCE_SOURCE_DIR "/maps/street.net.xml\nduration: 6\n"
+                      << "ego: {route: [WM, ME], start_pos: 10, start_speed: 0}\n"
+                      << "traffic: {route_files: [" << routes << "]}\n";
+  const Scenario s = LoadScenarioFile(file);
+  const ClosedLoopOptions options;
+  RecordingWorld world(s, options.ego);
+  const ClosedLoopResult r = RunClosedLoop(world.scenario(), world, options);
+  CHECK(world.seen.count("blocker") == 1);
+  const RunMetrics m = ComputeMetrics(r.record);
+  CHECK(m.collisions == 0);
+  CHECK(m.max_tube_violation <= 0.05);
+  CHECK(r.record.steps.back().speed > 1.0);  // it drives off behind the car
+  std::filesystem::remove_all(dir);
+}
