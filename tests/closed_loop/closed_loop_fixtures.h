@@ -1,6 +1,6 @@
 #pragma once
-// Helpers of the closed-loop tests: a repository scenario by name, and a run in SUMO with its
-// metrics.
+// Helpers of the closed-loop tests: a repository scenario by name, a run in SUMO with its
+// metrics, and a SumoWorld to watch a run through.
 
 #include <string>
 
@@ -8,6 +8,7 @@
 #include "metrics.h"
 #include "scenario_yaml.h"
 #include "sumo_run.h"
+#include "sumo_world.h"
 
 namespace clearance::sim::testing {
 
@@ -28,5 +29,26 @@ inline Run RunConfigured(const Scenario& s) {
   r.metrics = ComputeMetrics(r.result.record);
   return r;
 }
+
+/// A SumoWorld passed through unchanged: tests derive from it to record what they check
+/// (override a method and call the base).
+class ObservedSumoWorld : public World {
+ public:
+  ObservedSumoWorld(const Scenario& s, const EgoFootprint& ego) : world_(s, s.seed, ego) {}
+  const Scenario& scenario() const { return world_.scenario(); }
+  const RoadModel& road() const override { return world_.road(); }
+  double time() const override { return world_.time(); }
+  const State& ego_start() const override { return world_.ego_start(); }
+  double ego_start_speed() const override { return world_.ego_start_speed(); }
+  void CommandEgo(const State& next, double speed) override { world_.CommandEgo(next, speed); }
+  void HintEgoLane(const std::string& lane) override { world_.HintEgoLane(lane); }
+  void Step() override { world_.Step(); }
+  std::vector<ObservedObject> Perceive(const State& ego) const override { return world_.Perceive(ego); }
+  std::vector<std::string> EgoCollisions() const override { return world_.EgoCollisions(); }
+  bool EgoOnNetwork() const override { return world_.EgoOnNetwork(); }
+
+ protected:
+  SumoWorld world_;
+};
 
 }  // namespace clearance::sim::testing

@@ -10,10 +10,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "closed_loop.h"
-#include "metrics.h"
-#include "scenario_yaml.h"
-#include "sumo_world.h"
+#include "closed_loop_fixtures.h"
 
 using namespace clearance;
 using namespace clearance::sim;
@@ -21,28 +18,16 @@ using namespace clearance::sim;
 namespace {
 
 // SumoWorld, recording SUMO's lane of the ego after every step.
-class LaneRecordingWorld final : public World {
+class LaneRecordingWorld final : public testing::ObservedSumoWorld {
  public:
-  LaneRecordingWorld(const Scenario& s, const EgoFootprint& ego) : world_(s, s.seed, ego) {}
-  const RoadModel& road() const override { return world_.road(); }
-  double time() const override { return world_.time(); }
-  const State& ego_start() const override { return world_.ego_start(); }
-  double ego_start_speed() const override { return world_.ego_start_speed(); }
-  void CommandEgo(const State& next, double speed) override { world_.CommandEgo(next, speed); }
-  void HintEgoLane(const std::string& lane) override { world_.HintEgoLane(lane); }
+  using ObservedSumoWorld::ObservedSumoWorld;
   void Step() override {
-    world_.Step();
+    ObservedSumoWorld::Step();
     const std::string lane = world_.EgoLane();
     if (lanes.empty() || lanes.back() != lane) lanes.push_back(lane);
   }
-  std::vector<ObservedObject> Perceive(const State& ego) const override { return world_.Perceive(ego); }
-  std::vector<std::string> EgoCollisions() const override { return world_.EgoCollisions(); }
-  bool EgoOnNetwork() const override { return world_.EgoOnNetwork(); }
 
   std::vector<std::string> lanes;  ///< SUMO's lanes of the ego, consecutive duplicates dropped
-
- private:
-  SumoWorld world_;
 };
 
 void CheckLaneChange(const std::string& name, const std::string& start_lane, const std::string& turn_lane,

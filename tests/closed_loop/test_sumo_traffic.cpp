@@ -12,10 +12,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "closed_loop.h"
-#include "metrics.h"
-#include "scenario_yaml.h"
-#include "sumo_world.h"
+#include "closed_loop_fixtures.h"
 
 using namespace clearance;
 using namespace clearance::sim;
@@ -23,32 +20,19 @@ using namespace clearance::sim;
 namespace {
 
 // SumoWorld, recording every road user it reports and whether it was seen moving.
-class RecordingWorld final : public World {
+class RecordingWorld final : public testing::ObservedSumoWorld {
  public:
-  RecordingWorld(const Scenario& s, const EgoFootprint& ego) : world_(s, s.seed, ego) {}
-  const Scenario& scenario() const { return world_.scenario(); }
-  const RoadModel& road() const override { return world_.road(); }
-  double time() const override { return world_.time(); }
-  const State& ego_start() const override { return world_.ego_start(); }
-  double ego_start_speed() const override { return world_.ego_start_speed(); }
-  void CommandEgo(const State& next, double speed) override { world_.CommandEgo(next, speed); }
-  void HintEgoLane(const std::string& lane) override { world_.HintEgoLane(lane); }
-  void Step() override { world_.Step(); }
+  using ObservedSumoWorld::ObservedSumoWorld;
   std::vector<ObservedObject> Perceive(const State& ego) const override {
-    std::vector<ObservedObject> out = world_.Perceive(ego);
+    std::vector<ObservedObject> out = ObservedSumoWorld::Perceive(ego);
     for (const ObservedObject& o : out) {
       seen.insert(o.id);
       if (o.velocity.norm() > 1.0) moving.insert(o.id);
     }
     return out;
   }
-  std::vector<std::string> EgoCollisions() const override { return world_.EgoCollisions(); }
-  bool EgoOnNetwork() const override { return world_.EgoOnNetwork(); }
 
   mutable std::set<std::string> seen, moving;
-
- private:
-  SumoWorld world_;
 };
 
 std::string ReadAll(const std::string& path) {
