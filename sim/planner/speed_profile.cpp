@@ -14,6 +14,9 @@ namespace {
 // (at most the horizon ahead), for the ego to enter in front of it or behind it.
 // Vehicles are looked for from kGapLookBehind before the transition to kGapLookAhead after it.
 constexpr double kGapLookBehind = 100.0, kGapLookAhead = 50.0;
+// A pedestrian moving along the path at least this fast, in the corridor at every stage, is
+// followed like a leader [m/s].
+constexpr double kWalkingAlong = 0.3;
 
 bool LaneChangeRefused(const RoutePath& path, const PathLaneChange& lc, const PlannerSettings& settings,
                        const EgoFootprint& ego, const Horizon& horizon, const std::vector<ObservedObject>& objects,
@@ -197,10 +200,26 @@ SpeedPlan PlanSpeed(const RoutePath& path, const PathSpeedLimit& limit, const Pl
     return passing ? hw + overtake->clearance : corridor;
   };
 
-  // Stop point before pedestrians whose predicted footprints enter the corridor ahead.
+  // A pedestrian walking ahead along the ego's corridor (in it at every stage, moving along the
+  // path) is followed like a leader: a stop where it is now would be predicted anew each step
+  // while the ego creeps on behind it, and the MPC, told the car stops, would not correct its
+  // heading. Any other pedestrian whose predicted footprint enters the corridor ahead sets a
+  // stop point before it.
+  std::vector<bool> walks_ahead(objects.size(), false);
+  for (size_t i = 0; i < objects.size(); ++i) {
+    const ObservedObject& o = objects[i];
+    if (o.object_class != ObjectClass::kPedestrian || o.is_static) continue;
+    bool along = true;
+    for (int k = 0; k <= N && along; ++k) {
+      const PathExtent& x = ext[i][k];
+      along = in_corridor(x, s0, corridor) && x.s_lo - front > s0 &&
+              path.Along(x.s_mid(), o.velocity) > kWalkingAlong;
+    }
+    walks_ahead[i] = along;
+  }
   double s_stop = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < objects.size(); ++i) {
-    if (objects[i].object_class != ObjectClass::kPedestrian) continue;
+    if (objects[i].object_class != ObjectClass::kPedestrian || walks_ahead[i]) continue;
     for (int k = 0; k <= N; ++k) {
       const PathExtent& x = ext[i][k];
       if (!in_corridor(x, s0, corridor) || x.s_hi < s0 || x.s_lo > s0 + settings.static_lookahead) continue;
@@ -224,7 +243,7 @@ SpeedPlan PlanSpeed(const RoutePath& path, const PathSpeedLimit& limit, const Pl
     double v_max = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < objects.size(); ++i) {
       const ObservedObject& o = objects[i];
-      if (o.object_class == ObjectClass::kPedestrian) continue;
+      if (o.object_class == ObjectClass::kPedestrian && !walks_ahead[i]) continue;
       const PathExtent& x = ext[i][k];
       if (!in_corridor(x, s_k, corridor_of(o)) || x.s_hi <= s_k || x.s_lo > s_k + settings.static_lookahead) continue;
       double v_l = 0.0;

@@ -15,7 +15,8 @@
 //     vehicle coming the other way would meet the ego beside it (docs/planner.md "Yield at a
 //     pinch");
 //   - a stop point pedestrian_gap before the first pedestrian whose predicted footprint enters
-//     the ego's swept corridor ahead: ± half width + max(corridor_margin, object_margin) around
+//     the ego's swept corridor ahead (one walking ahead along the corridor, in it at every stage,
+//     is followed like a leader instead): ± half width + max(corridor_margin, object_margin) around
 //     the shifted reference, or around the nearest the car can get to it before it arrives
 //     (lateral_reach.h) when the shift comes too late to be driven;
 //   - Gipps-type safe following of any other object in the corridor ahead:

@@ -248,6 +248,33 @@ TEST_CASE("planner: yields to a pedestrian crossing in the path, not to one on t
   CHECK(x > 60.0);     // and drove on once the pedestrian had crossed
 }
 
+TEST_CASE("planner: a pedestrian walking ahead in the lane is followed, with plans that say so") {
+  const bool lefthand = GENERATE(true, false);
+  CAPTURE(lefthand);
+  const RoadModel road = StraightStreet(lefthand, 300.0);
+  const double k = road.kerb_sign();
+  const PlannerSettings s;
+  // Walking along the lane centre at 1.2 m/s, 30 m ahead of the ego's front.
+  const ObservedObject ped = MovingObject("p", ObjectClass::kPedestrian, {40.0, k * 1.6, 0.0, 0.5, 0.5},
+                                         Point(1.2, 0.0));
+  Planner planner(road, {"AB"}, s, kEgo, kHorizon);
+  double x = 10.0 - kEgo.front(), v = 8.0, t = 0.0;
+  double last_stage_speed = 0.0;
+  for (int step = 0; step < 600; ++step) {  // 30 s
+    const ObservedObject now = Advance(ped, t);
+    const PlannerOutput out = planner.Plan(At(x, k * 1.6, 0.0, v, {now}));
+    v = out.speed_command;
+    x += v * kHorizon.Ts;
+    t += kHorizon.Ts;
+    REQUIRE(x + kEgo.front() < now.box.x - 0.25);  // never touches it
+    last_stage_speed = out.stages.back().v;
+  }
+  // It ends up walking behind the pedestrian, and its plans say it goes on at about that pace
+  // (a stop point where the pedestrian is now would make every plan end at standstill).
+  CHECK(v == Approx(1.2).margin(0.15));
+  CHECK(last_stage_speed > 0.9);
+}
+
 TEST_CASE("planner: the reference moves around a protruding parked car, smoothly and collision-free") {
   const bool lefthand = GENERATE(true, false);
   CAPTURE(lefthand);
