@@ -77,7 +77,7 @@ fs::path WriteSuite(const std::string& name) {
   m.suite = "html<&>";
   m.units = 2;
   auto entry = [&](int unit, const std::string& n, Variant v, bool ok) {
-    m.runs.push_back({unit, n, v, fmt::format("runs/{}/{}", n, VariantName(v)), ok, ok ? "" : "crashed", ""});
+    m.runs.push_back({unit, n, v, fmt::format("runs/{}/{}", n, VariantName(v)), ok, ok ? "" : "crashed", "", ""});
   };
   WriteRun(d / "runs/street/nominal", "street", false,
            {MakePass("ped_a", 0.9, 2.0), MakePass("ped_b", 1.0, 3.0), MakePass("ped_b", 1.1, 9.0)}, true);
