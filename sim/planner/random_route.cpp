@@ -21,12 +21,15 @@ struct EdgeInfo {
   std::vector<std::string> next;
 };
 
-double Turn(double from, double to) {
+// Heading change from `from` to `to`, wrapped to [−π, π].
+double SignedTurn(double from, double to) {
   double d = to - from;
   while (d > kPi) d -= 2 * kPi;
   while (d < -kPi) d += 2 * kPi;
-  return std::abs(d);
+  return d;
 }
+
+double Turn(double from, double to) { return std::abs(SignedTurn(from, to)); }
 
 // The junction path that starts with internal lane `via`: SUMO splits a turn that waits inside
 // the junction (an internal junction) into two internal lanes, the second being the first's `via`.
@@ -58,11 +61,8 @@ double TightestTurnRadius(const Polyline& shape, double window) {
     const Point a = shape[i] - shape[i - 1], b = shape[i + 1] - shape[i];
     arc += a.norm();
     if (a.norm() < 1e-9 || b.norm() < 1e-9) continue;
-    double d = std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x());
-    while (d > kPi) d -= 2 * kPi;
-    while (d < -kPi) d += 2 * kPi;
     s.push_back(arc);
-    turn.push_back(d);
+    turn.push_back(SignedTurn(std::atan2(a.y(), a.x()), std::atan2(b.y(), b.x())));
   }
   double sharpest = 0.0;
   for (size_t i = 0; i < s.size(); ++i) {

@@ -8,11 +8,11 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 
 #include <catch2/catch.hpp>
 
 #include "closed_loop_fixtures.h"
+#include "scratch_files.h"
 
 using namespace clearance;
 using namespace clearance::sim;
@@ -20,7 +20,7 @@ using namespace clearance::sim;
 namespace {
 
 // SumoWorld, recording every road user it reports and whether it was seen moving.
-class RecordingWorld final : public testing::ObservedSumoWorld {
+class RecordingWorld final : public sim::testing::ObservedSumoWorld {
  public:
   using ObservedSumoWorld::ObservedSumoWorld;
   std::vector<ObservedObject> Perceive(const State& ego) const override {
@@ -35,12 +35,6 @@ class RecordingWorld final : public testing::ObservedSumoWorld {
   mutable std::set<std::string> seen, moving;
 };
 
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 }  // namespace
 
@@ -48,7 +42,7 @@ TEST_CASE("closed loop: Acosta's own traffic from its route files runs around th
   Scenario s = LoadScenarioFile(CLEARANCE_SOURCE_DIR "/scenarios/acosta_traffic.yaml");
   s.duration = 20.0;
   REQUIRE(s.traffic.route_files.size() == 1);
-  const std::string routes = ReadAll(s.traffic.route_files.front());
+  const std::string routes = clearance::testing::ReadFile(s.traffic.route_files.front());
   const ClosedLoopOptions options;
   RecordingWorld world(s, options.ego);
   const ClosedLoopResult r = RunClosedLoop(s, world, options);
@@ -102,8 +96,7 @@ TEST_CASE("closed loop: generated demand and a generated ego route on Braunschwe
 TEST_CASE("closed loop: with SUMO traffic the ego departs once its taken start is free", "[closed_loop]") {
   // A car of the route file stands where the ego starts and pulls away: SUMO cannot insert the
   // ego at first (without the retry: "ego.start_pos: SUMO could not insert the ego").
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "clearance-test-departure";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = clearance::testing::ScratchDir("sumo_traffic", "departure");
   const std::string routes = (dir / "blocker.rou.xml").string();
   std::ofstream(routes) << "<routes>\n  <vehicle id=\"blocker\" depart=\"0\" departLane=\"2\" departPos=\"16\" "
                            "departSpeed=\"0\">\n    <route edges=\"WM ME\"/>\n  </vehicle>\n</routes>\n";
@@ -120,5 +113,4 @@ TEST_CASE("closed loop: with SUMO traffic the ego departs once its taken start i
   CHECK(m.collisions == 0);
   CHECK(m.max_tube_violation <= 0.05);
   CHECK(r.record.steps.back().speed > 1.0);  // it drives off behind the car
-  std::filesystem::remove_all(dir);
 }
