@@ -58,7 +58,7 @@ void CheckEgoInserted(const ScenarioPlacement& placement, const std::string& sum
                  fmt::format("SUMO could not insert the ego at start_pos {} m of edge '{}' with ego.start_speed {} m/s "
                              "(too fast to stop before a junction ahead, or no room there){}{}{}",
                              e.start_pos, e.route.front(), e.start_speed,
-                             waited > 0.0 ? fmt::format(", retrying for {} s", waited) : "",
+                             waited > 0.0 ? fmt::format(", retrying for {:.1f} s", waited) : "",
                              sumo_said.empty() ? "" : "; SUMO: ", sumo_said));
 }
 
