@@ -11,6 +11,6 @@ target_link_libraries(solver_bench PRIVATE clearance_bench CLI11::CLI11 fmt::fmt
 # Closed loop with SUMO: wall time per simulated second by part of the loop.
 if(CLEARANCE_BUILD_SIM)
   add_executable(closed_loop_bench closed_loop_bench.cpp)
-  target_link_libraries(closed_loop_bench PRIVATE clearance_world clearance_results CLI11::CLI11 fmt::fmt)
+  target_link_libraries(closed_loop_bench PRIVATE clearance_world clearance_results clearance_suite CLI11::CLI11 fmt::fmt)
   target_compile_definitions(closed_loop_bench PRIVATE CLEARANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
