@@ -83,6 +83,18 @@ void RemoveStaleTemporaries(const fs::path& unit_dir) {
   }
 }
 
+// A run that failed must not leave an earlier suite run's outputs in its directory: they would
+// read as this run's. Only what `clearance run` wrote there (the files its marker lists) goes;
+// anything else stays, and so does a directory whose marker is not ours.
+void RemoveEarlierOutputs(const fs::path& run_dir) {
+  std::error_code ec;
+  if (!fs::is_regular_file(run_dir / MarkerName(OutputKind::kRun), ec)) return;
+  try {
+    RemoveOwnOutput(run_dir.string(), OutputKind::kRun);
+  } catch (const InputError&) {  // a malformed marker: not ours to judge, leave it
+  }
+}
+
 // The runs of an earlier, interrupted run of this shard that completed: ok in its manifest and
 // their summary.json still there.
 std::vector<RunEntry> CompletedRuns(const fs::path& dir, const ShardManifest& expect) {
@@ -216,7 +228,10 @@ SuiteRunSummary RunSuite(const SuiteConfig& suite, const SuiteRunOptions& option
           [&](size_t i, const PoolOutcome& o) {
             if (InterruptSignal() != 0) return;  // terminated by us: not an outcome of the run
             RunEntry entry = Outcome(jobs[i], o, dir, options.timeout);
-            if (!entry.ok) ++summary.failed;
+            if (!entry.ok) {
+              ++summary.failed;
+              RemoveEarlierOutputs(jobs[i].out);
+            }
             manifest.runs.push_back(std::move(entry));
             ++done;
             write_manifest();

@@ -5,6 +5,8 @@
 #   scenario name containing "crash"  -> the biasing run kills itself with SIGSEGV
 #   scenario name containing "broken" -> the nominal run prints an error and exits 2
 #   scenario name containing "hang"   -> sleeps (for the timeout)
+#   FAKE_CLEARANCE_FAIL set           -> every run prints an error and exits 1
+# A run that succeeds marks its directory as clearance's (.clearance-run), as the real one does.
 set -e
 [ "$1" = run ] || { echo "error: expected 'run'" >&2; exit 2; }
 scenario=$2; biasing=$4; out=$6
@@ -12,6 +14,7 @@ name=$(sed -n 's/^name: //p' "$scenario")
 case "$name" in *crash*) [ "$biasing" = on ] && kill -SEGV $$ ;; esac
 case "$name" in *broken*) [ "$biasing" = off ] && { echo "error: $scenario: agents[0].at.lane: no lane 'XX_9'" >&2; exit 2; } ;; esac
 case "$name" in *hang*) exec sleep 30 ;; esac
+[ -z "${FAKE_CLEARANCE_FAIL:-}" ] || { echo "error: $scenario: the run failed (FAKE_CLEARANCE_FAIL)" >&2; exit 1; }
 mkdir -p "$out"
 if [ "$biasing" = on ]; then c=1.500000; b=true; else c=1.000000; b=false; fi
 comfort='{"max_abs_lateral_accel": 0.5, "max_abs_lateral_jerk": 1.0, "max_abs_yaw_rate": 0.1, "max_abs_yaw_accel": 0.2,
@@ -34,4 +37,6 @@ JSON
 printf 't,solve_time_ms,iterations,fallback\n0.000000,1.000000,3,0\n0.050000,2.000000,3,0\n' > "$out/timing.csv"
 printf '{"scenario": "%s", "biasing": %s, "seed": 1, "solver": {"name": "fake"}, "solve_times_ms": [1.0, 2.0]}\n' \
   "$name" "$b" > "$out/timing.json"
+printf '{"written_by": "clearance", "kind": "run", "files": ["summary.json", "timing.csv", "timing.json"]}\n' \
+  > "$out/.clearance-run"
 echo "$name: fake run done"

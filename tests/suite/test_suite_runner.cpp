@@ -3,7 +3,9 @@
 // (tests/suite/fake_clearance.sh), so no SUMO is needed. The end-to-end suite with the real
 // binary, locally, sharded and on Slurm, is tests/suite/*.sh.
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <catch2/catch.hpp>
@@ -114,4 +116,33 @@ TEST_CASE("a run over its time limit is killed and recorded") {
   const auto m = ManifestFromJson(nlohmann::json::parse(Read(ManifestPath(o.out, 0, 1))), "manifest");
   REQUIRE(m.runs.size() == 2);
   CHECK_THAT(m.runs[0].error, Catch::Contains("timeout"));
+}
+
+TEST_CASE("a run that fails when the suite is run again leaves none of its earlier outputs behind") {
+  const std::string yaml = "version: 1\nname: again\nvariations:\n  - {name: fine, base: two_pedestrians.yaml, count: 1}\n";
+  const SuiteConfig suite = ParseSuite(yaml, kSource);
+  SuiteRunOptions o;
+  o.executable = kFakeClearance;
+  o.jobs = 2;
+  o.progress = false;
+  const fs::path dir = Scratch("again");
+  o.out = dir.string();
+  CHECK(RunSuite(suite, o).failed == 0);
+  const fs::path nominal = dir / "runs" / "fine_000" / "nominal", biasing = dir / "runs" / "fine_000" / "biasing";
+  REQUIRE(fs::exists(nominal / "summary.json"));
+  REQUIRE(fs::exists(biasing / "summary.json"));
+  std::ofstream(biasing / "notes.txt") << "the user's, not clearance's\n";
+
+  setenv("FAKE_CLEARANCE_FAIL", "1", 1);
+  const SuiteRunSummary s = RunSuite(suite, o);
+  unsetenv("FAKE_CLEARANCE_FAIL");
+  CHECK(s.failed == 2);
+  // The earlier outputs are gone (they would read as this run's); the user's file is kept.
+  CHECK_FALSE(fs::exists(nominal));
+  CHECK_FALSE(fs::exists(biasing / "summary.json"));
+  CHECK_FALSE(fs::exists(biasing / ".clearance-run"));
+  CHECK(Read(biasing / "notes.txt") == "the user's, not clearance's\n");
+  REQUIRE(s.report.has_value());
+  CHECK(s.report->failed_runs() == 2);
+  CHECK(Read(dir / "clearance_nominal.csv") == "clearance\n");
 }
