@@ -172,7 +172,7 @@ namespace fs = std::filesystem;
 TEST_CASE("city suite: the committed file expands to distinct generated drives on the four city maps") {
   const std::string dir = std::string(CLEARANCE_SOURCE_DIR) + "/scenarios/";
   const std::vector<SuiteUnit> city = ExpandSuite(LoadSuiteFile(dir + "city_suite.yaml"));
-  REQUIRE(city.size() == 44);  // 88 runs with both variants, as its header says
+  REQUIRE(city.size() == 48);  // 96 runs with both variants, as its header says
   std::set<unsigned> seeds;
   std::map<std::string, int> maps;
   for (const SuiteUnit& u : city) {
@@ -186,8 +186,8 @@ TEST_CASE("city suite: the committed file expands to distinct generated drives o
     ++maps[fs::path(s.map).filename().string()];
   }
   CHECK(seeds.size() == city.size());  // every drive its own route and demand
-  CHECK(maps == std::map<std::string, int>{{"acosta.net.xml", 11},
-                                           {"acosta_lefthand.net.xml", 11},
-                                           {"braunschweig.net.xml", 11},
-                                           {"braunschweig_lefthand.net.xml", 11}});
+  CHECK(maps == std::map<std::string, int>{{"acosta.net.xml", 12},
+                                           {"acosta_lefthand.net.xml", 12},
+                                           {"braunschweig.net.xml", 12},
+                                           {"braunschweig_lefthand.net.xml", 12}});
 }
