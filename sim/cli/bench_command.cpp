@@ -104,17 +104,22 @@ void AddBenchCommand(CLI::App& app, Runner* run) {
           const SolveTimeStats t = ComputeSolveTimeStats(r.solve_times);
           const double mean = t.mean_ms, p99 = t.p99_ms, max = t.max_ms;
           double iters = 0.0, gap = 0.0, mean_gap = 0.0;
+          bool have_reference = false;  // a converged backend ran beside it (not only sqp-rti)
           for (size_t i = 0; i < count; ++i) {
             iters += static_cast<double>(r.iterations[i]) / count;
             if (std::isfinite(best[i])) {
+              have_reference = true;
               const double g = (r.cost[i] - best[i]) / std::max(std::abs(best[i]), 1e-9);
               gap = std::max(gap, g);
               mean_gap += g / count;
             }
           }
           const std::string variant = std::string(biasing ? "biasing" : "nominal") + (comfort ? "+comfort" : "");
-          fmt::print("{:<9} {:<16} {:>8} {:>9.3f} {:>9.3f} {:>9.3f} {:>7.2f} {:>10.2e} {:>10.2e} {:>10.2e} {:>6}\n", name,
-                     variant, count, mean, p99, max, iters, mean_gap, gap, r.max_violation, r.failures);
+          auto gap_text = [&](double g) { return have_reference ? fmt::format("{:.2e}", g) : std::string("-"); };
+          fmt::print("{:<9} {:<16} {:>8} {:>9.3f} {:>9.3f} {:>9.3f} {:>7.2f} {:>10} {:>10} {:>10.2e} {:>6}\n", name,
+                     variant, count, mean, p99, max, iters, gap_text(mean_gap), gap_text(gap), r.max_violation,
+                     r.failures);
+          const nlohmann::json no_gap;  // null: no converged reference to measure against
           rows.push_back({{"solver", name},
                           {"biasing", biasing},
                           {"comfort", comfort},
@@ -123,8 +128,8 @@ void AddBenchCommand(CLI::App& app, Runner* run) {
                           {"p99_ms", p99},
                           {"max_ms", max},
                           {"mean_iterations", iters},
-                          {"mean_relative_cost_gap", mean_gap},
-                          {"max_relative_cost_gap", gap},
+                          {"mean_relative_cost_gap", have_reference ? nlohmann::json(mean_gap) : no_gap},
+                          {"max_relative_cost_gap", have_reference ? nlohmann::json(gap) : no_gap},
                           {"max_violation", r.max_violation},
                           {"failures", r.failures}});
         }
