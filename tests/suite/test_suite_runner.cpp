@@ -29,6 +29,16 @@ const std::string kFakeClearance = std::string(CLEARANCE_SOURCE_DIR) + "/tests/s
 
 std::string Read(const fs::path& p) { return testing::ReadFile(p); }
 
+// Runs by the fake clearance into `out`, `jobs` at a time, without progress lines.
+SuiteRunOptions FakeRuns(int jobs, const std::string& out) {
+  SuiteRunOptions o;
+  o.executable = kFakeClearance;
+  o.jobs = jobs;
+  o.progress = false;
+  o.out = out;
+  return o;
+}
+
 // Not created: the runner makes the suite directory itself.
 fs::path Scratch(const std::string& name) { return testing::ScratchDir("test_suite_runner", name, false); }
 
@@ -45,12 +55,8 @@ variations:
   - {name: fine, base: two_pedestrians.yaml, count: 2}
 )";
   const SuiteConfig suite = ParseSuite(yaml, kSource);
-  SuiteRunOptions o;
-  o.executable = kFakeClearance;
-  o.jobs = 3;
-  o.progress = false;
   const fs::path all = Scratch("all");
-  o.out = all.string();
+  SuiteRunOptions o = FakeRuns(3, all.string());
   const SuiteRunSummary s = RunSuite(suite, o);
   CHECK(s.runs == 10);
   CHECK(s.failed == 2);
@@ -105,12 +111,8 @@ variations:
 
 TEST_CASE("a run over its time limit is killed and recorded") {
   const std::string yaml = "version: 1\nname: slow\nvariations:\n  - {name: hang, base: two_pedestrians.yaml, count: 1}\n";
-  SuiteRunOptions o;
-  o.executable = kFakeClearance;
-  o.jobs = 2;
-  o.progress = false;
+  SuiteRunOptions o = FakeRuns(2, Scratch("timeout").string());
   o.timeout = 0.5;
-  o.out = Scratch("timeout").string();
   const SuiteRunSummary s = RunSuite(ParseSuite(yaml, kSource), o);
   CHECK(s.failed == 2);
   const auto m = ManifestFromJson(nlohmann::json::parse(Read(ManifestPath(o.out, 0, 1))), "manifest");
@@ -121,12 +123,8 @@ TEST_CASE("a run over its time limit is killed and recorded") {
 TEST_CASE("a run that fails when the suite is run again leaves none of its earlier outputs behind") {
   const std::string yaml = "version: 1\nname: again\nvariations:\n  - {name: fine, base: two_pedestrians.yaml, count: 1}\n";
   const SuiteConfig suite = ParseSuite(yaml, kSource);
-  SuiteRunOptions o;
-  o.executable = kFakeClearance;
-  o.jobs = 2;
-  o.progress = false;
   const fs::path dir = Scratch("again");
-  o.out = dir.string();
+  const SuiteRunOptions o = FakeRuns(2, dir.string());
   CHECK(RunSuite(suite, o).failed == 0);
   const fs::path nominal = dir / "runs" / "fine_000" / "nominal", biasing = dir / "runs" / "fine_000" / "biasing";
   REQUIRE(fs::exists(nominal / "summary.json"));
