@@ -23,14 +23,25 @@ bool HasSafetyVariable(const MpcProblem& p, int k) {
 
 // Real-time iteration solves its one QP less exactly than converged SQP does, since that QP's
 // step is all it takes. Measured on the recorded SUMO sequences (bench/problems, 720
-// warm-started steps, each with and without the comfort rows): with the QP's general
-// tolerance 1e-10 and cap 60 the RTI QP took 4 iterations on most steps, 6-12 on a third of the
-// biasing steps and 60 on one (1.4 ms); at tolerance 1e-8 the common case takes 3 (the mean
-// falls from 4.7 to 3.8 iterations), and no capped step ran past 15 iterations except that one.
-// The relative cost gap to converged SQP was unchanged to three digits (it is RTI's
-// linearization, ~1e-3 mean). The line search of the SQP step still guards a capped QP's step.
-constexpr double kRtiQpTolerance = 1e-8;
+// warm-started steps, each with and without the comfort rows; `clearance bench`):
+// - tolerance: at the QP's general 1e-10 and cap 60 the RTI QP took 4.7 iterations per step
+//   and 60 on one (1.4 ms); at 1e-8 3.8, at 1e-6 3.65, no step capped.
+// - warm-start floor: the QP starts from the multiplier estimates of the iterate (the row
+//   that binds takes its marginal cost) and from t = b, both floored (RiccatiQp::Solve).
+//   Converged SQP floors its first QP at 1e-2 (kQpFirstFloor); RTI at 3e-5, which keeps the
+//   estimated active set: 2.4 QP iterations per step instead of 3.7, biasing + comfort mean
+//   solve time 0.226 -> 0.185 ms; one of the 720 steps (without the comfort rows) capped.
+//   Far from the optimum (a zero-input start) the estimates are wrong, and from so close to the
+//   boundary the QP stalls at its cap on every call; such a QP is solved again from the 1e-2
+//   floor, so the worst case is two capped QPs (30 iterations).
+// The relative cost gap to converged SQP was unchanged to three digits throughout (it is RTI's
+// linearization, ~6e-4 mean with biasing). The line search of the SQP step still guards a
+// capped QP's step.
+constexpr double kRtiQpTolerance = 1e-6;
 constexpr int kRtiQpIterations = 15;
+constexpr double kRtiQpFloor = 3e-5;
+// The first QP of a warm-started converged-SQP call, and RTI's second try.
+constexpr double kQpFirstFloor = 1e-2;
 
 RiccatiQpOptions QpOptionsFor(SqpMode mode) {
   RiccatiQpOptions o;
@@ -234,9 +245,9 @@ Solver::BackendResult SqpSolver::DoSolve(const MpcProblem& problem, const Decisi
   constexpr double kMinStep = 1e-10;
   // Floors of the interior-point warm start (RiccatiQp::Solve): tight between SQP iterations,
   // looser for the first QP of a warm-started call, whose multipliers are only estimates and
-  // whose iterate may be far from the new optimum (measured on the bench sequences).
+  // whose iterate may be far from the new optimum (measured on the bench sequences; RTI: above).
   constexpr double kQpWarmStartFloor = 1e-4;
-  constexpr double kQpFirstFloor = 1e-2;
+  const bool rti = mode_ == SqpMode::kRealTimeIteration;
 
   BackendResult out;
   out.status = SolverStatus::kMaxIterations;
@@ -249,13 +260,20 @@ Solver::BackendResult SqpSolver::DoSolve(const MpcProblem& problem, const Decisi
     // From a warm start, the first QP starts from multiplier estimates of the iterate (DoSolve
     // keeps no state between calls); from a cold start, at t = max(b, 1), λ = 1. Later QPs
     // start from the previous QP's multipliers.
-    if (it == 0 && warm_started()) {
+    const bool guessed = it == 0 && warm_started();
+    auto guess_multipliers = [&] {
       for (int k = 0; k <= N; ++k) {
         for (int r = 0; r < qp_.stage(k).rows; ++r) qp_.SetMultiplierGuess(k, r, stages_[k].lambda_guess[r]);
       }
-    }
-    const QpStatus qs = qp_.Solve(it > 0 ? kQpWarmStartFloor : warm_started() ? kQpFirstFloor : 0.0);
+    };
+    if (guessed) guess_multipliers();
+    QpStatus qs = qp_.Solve(it > 0 ? kQpWarmStartFloor : !guessed ? 0.0 : rti ? kRtiQpFloor : kQpFirstFloor);
     qp_iterations_ += qp_.iterations();
+    if (guessed && rti && qs == QpStatus::kMaxIterations) {
+      guess_multipliers();
+      qs = qp_.Solve(kQpFirstFloor);
+      qp_iterations_ += qp_.iterations();
+    }
     if (qs == QpStatus::kFailed) {
       out.status = it == 0 ? SolverStatus::kFailed : SolverStatus::kMaxIterations;
       out.message = "sqp: QP factorization failed";
