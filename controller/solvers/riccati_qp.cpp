@@ -268,7 +268,7 @@ double RiccatiQp::StepLength(bool affine, double tau) const {
   return alpha;
 }
 
-QpStatus RiccatiQp::Solve(double warm_start_floor) {
+QpStatus RiccatiQp::Solve(double warm_start_floor, double distrust_floor) {
   const bool warm = warm_start_floor > 0.0 && solved_once_;
   double g_scale = 1.0;
   int m = 0;
@@ -311,6 +311,16 @@ QpStatus RiccatiQp::Solve(double warm_start_floor) {
   for (int it = 0;; ++it) {
     double rd = 0.0, rp = 0.0, tl = 0.0;
     Residuals(&rd, &rp, &tl);
+    if (it == 0 && warm && distrust_floor > warm_start_floor && rd > g_scale) {
+      for (int k = 0; k <= N_; ++k) {
+        Work& z = work_[k];
+        for (int r = 0; r < stages_[k].rows; ++r) {
+          z.t(r) = std::max(z.t(r), distrust_floor);
+          z.lambda(r) = std::max(z.lambda(r), distrust_floor);
+        }
+      }
+      Residuals(&rd, &rp, &tl);
+    }
     const double mu = m > 0 ? tl / m : 0.0;
     if (rd <= options_.dual_tolerance * g_scale && rp <= tol && mu <= tol) return QpStatus::kSolved;
     if (it >= options_.max_iterations) return QpStatus::kMaxIterations;

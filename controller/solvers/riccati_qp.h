@@ -78,7 +78,12 @@ class RiccatiQp {
   /// right-hand sides b, both floored at it (for a sequence of nearby QPs, e.g. SQP iterations:
   /// the previous t ≈ the new b after a full step); stages whose row count changed start cold.
   /// 0 (the default) starts cold from t = max(b, 1), λ = 1.
-  QpStatus Solve(double warm_start_floor = 0.0);
+  ///
+  /// `distrust_floor` > warm_start_floor: if that warm start's dual residual exceeds
+  /// max(1, ‖g‖∞), the multipliers are far from stationary (a wrong active-set guess), and from
+  /// a small floor the iteration would crawl along the boundary; t and λ are then floored at
+  /// distrust_floor instead.
+  QpStatus Solve(double warm_start_floor = 0.0, double distrust_floor = 0.0);
 
   /// Sets the starting multiplier of row r of stage k for the next Solve(floor > 0) (rows of
   /// the stage as they are when Solve() is called).

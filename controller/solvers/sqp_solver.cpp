@@ -28,19 +28,20 @@ bool HasSafetyVariable(const MpcProblem& p, int k) {
 //   and 60 on one (1.4 ms); at 1e-8 3.8, at 1e-6 3.65, no step capped.
 // - warm-start floor: the QP starts from the multiplier estimates of the iterate (the row
 //   that binds takes its marginal cost) and from t = b, both floored (RiccatiQp::Solve).
-//   Converged SQP floors its first QP at 1e-2 (kQpFirstFloor); RTI at 3e-5, which keeps the
-//   estimated active set: 2.4 QP iterations per step instead of 3.7, biasing + comfort mean
-//   solve time 0.226 -> 0.185 ms; one of the 720 steps (without the comfort rows) capped.
-//   Far from the optimum (a zero-input start) the estimates are wrong, and from so close to the
-//   boundary the QP stalls at its cap on every call; such a QP is solved again from the 1e-2
-//   floor, so the worst case is two capped QPs (30 iterations).
+//   Converged SQP floors its first QP at 1e-2 (kQpFirstFloor); RTI at 3e-5, next to the
+//   estimated active set, unless that start's dual residual exceeds max(1, ‖g‖∞) (wrong
+//   estimates: from so close to the boundary the QP would crawl), then at 1e-2 after all.
+//   Biasing + comfort: 3.7 -> 2.3 QP iterations per step, mean solve 0.226 -> 0.185 ms. On the
+//   noisy car (closed_loop_bench --car, parked_cars, 1000 steps) 6.3 -> 5.7 iterations.
+//   Without the residual test the 3e-5 floor gave 9.3 there (a fifth of the steps capped), and
+//   the 20-call convergence test from a zero-input start failed (every QP capped).
 // The relative cost gap to converged SQP was unchanged to three digits throughout (it is RTI's
 // linearization, ~6e-4 mean with biasing). The line search of the SQP step still guards a
 // capped QP's step.
 constexpr double kRtiQpTolerance = 1e-6;
 constexpr int kRtiQpIterations = 15;
 constexpr double kRtiQpFloor = 3e-5;
-// The first QP of a warm-started converged-SQP call, and RTI's second try.
+// The first QP of a warm-started converged-SQP call; RTI's when it distrusts its estimates.
 constexpr double kQpFirstFloor = 1e-2;
 
 RiccatiQpOptions QpOptionsFor(SqpMode mode) {
@@ -261,19 +262,14 @@ Solver::BackendResult SqpSolver::DoSolve(const MpcProblem& problem, const Decisi
     // keeps no state between calls); from a cold start, at t = max(b, 1), λ = 1. Later QPs
     // start from the previous QP's multipliers.
     const bool guessed = it == 0 && warm_started();
-    auto guess_multipliers = [&] {
+    if (guessed) {
       for (int k = 0; k <= N; ++k) {
         for (int r = 0; r < qp_.stage(k).rows; ++r) qp_.SetMultiplierGuess(k, r, stages_[k].lambda_guess[r]);
       }
-    };
-    if (guessed) guess_multipliers();
-    QpStatus qs = qp_.Solve(it > 0 ? kQpWarmStartFloor : !guessed ? 0.0 : rti ? kRtiQpFloor : kQpFirstFloor);
-    qp_iterations_ += qp_.iterations();
-    if (guessed && rti && qs == QpStatus::kMaxIterations) {
-      guess_multipliers();
-      qs = qp_.Solve(kQpFirstFloor);
-      qp_iterations_ += qp_.iterations();
     }
+    const QpStatus qs = qp_.Solve(it > 0 ? kQpWarmStartFloor : !guessed ? 0.0 : rti ? kRtiQpFloor : kQpFirstFloor,
+                            guessed && rti ? kQpFirstFloor : 0.0);
+    qp_iterations_ += qp_.iterations();
     if (qs == QpStatus::kFailed) {
       out.status = it == 0 ? SolverStatus::kFailed : SolverStatus::kMaxIterations;
       out.message = "sqp: QP factorization failed";
