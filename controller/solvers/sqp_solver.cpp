@@ -31,8 +31,8 @@ bool HasSafetyVariable(const MpcProblem& p, int k) {
 //   Converged SQP floors its first QP at 1e-2 (kQpFirstFloor); RTI at 3e-5, next to the
 //   estimated active set, unless that start's dual residual exceeds max(1, ‖g‖∞) (wrong
 //   estimates: from so close to the boundary the QP would crawl), then at 1e-2 after all.
-//   Biasing + comfort: 3.7 -> 2.3 QP iterations per step, mean solve 0.226 -> 0.185 ms. On the
-//   noisy car (closed_loop_bench --car, parked_cars, 1000 steps) 6.3 -> 5.7 iterations.
+//   Biasing + comfort: 3.7 -> 2.3 QP iterations per step, about a fifth less mean solve time
+//   (README). On the noisy car (closed_loop_bench --car, parked_cars, 1000 steps) 6.3 -> 5.7.
 //   Without the residual test the 3e-5 floor gave 9.3 there (a fifth of the steps capped), and
 //   the 20-call convergence test from a zero-input start failed (every QP capped).
 // The relative cost gap to converged SQP was unchanged to three digits throughout (it is RTI's
@@ -268,7 +268,7 @@ Solver::BackendResult SqpSolver::DoSolve(const MpcProblem& problem, const Decisi
       }
     }
     const QpStatus qs = qp_.Solve(it > 0 ? kQpWarmStartFloor : !guessed ? 0.0 : rti ? kRtiQpFloor : kQpFirstFloor,
-                            guessed && rti ? kQpFirstFloor : 0.0);
+                                  guessed && rti ? kQpFirstFloor : 0.0);
     qp_iterations_ += qp_.iterations();
     if (qs == QpStatus::kFailed) {
       out.status = it == 0 ? SolverStatus::kFailed : SolverStatus::kMaxIterations;
