@@ -203,6 +203,53 @@ TEST_CASE("Riccati QP with inequalities matches the dense solve on its active se
   }
 }
 
+TEST_CASE("Riccati QP warm start: a right guess from a tight floor is kept, a wrong one is distrusted") {
+  // A QP whose optimum is w = 0 with known multipliers λ*: the first row of every stage
+  // (v_0 ≤ b) is made active (b = 0, λ* = 0.5) and g = −Cᵀλ* makes w = 0 stationary (π = 0).
+  const int N = 12;
+  RiccatiQp qp;
+  RandomQp(&qp, N, true, 7);
+  for (int k = 0; k <= N; ++k) {
+    QpStage& s = qp.stage(k);
+    s.b(0) = 0.0;
+    s.g = -0.5 * s.C.row(0).transpose();
+  }
+  REQUIRE(qp.Solve() == QpStatus::kSolved);
+  const int cold = qp.iterations();
+  auto guess = [&](double active, double inactive) {
+    for (int k = 0; k <= N; ++k) {
+      for (int r = 0; r < qp.stage(k).rows; ++r) qp.SetMultiplierGuess(k, r, r == 0 ? active : inactive);
+    }
+  };
+  auto at_optimum = [&] {
+    for (int k = 0; k <= N; ++k) {
+      CHECK(qp.w(k).cwiseAbs().maxCoeff() == Approx(0.0).margin(1e-6));
+      CHECK(qp.lambda(k, 0) == Approx(0.5).epsilon(1e-5));
+    }
+  };
+  // The right multipliers: started next to them, the interior point needs fewer iterations than
+  // cold, and the distrust floor is not used (its start is stationary).
+  guess(0.5, 0.0);
+  REQUIRE(qp.Solve(3e-5, 1e-2) == QpStatus::kSolved);
+  const int right = qp.iterations();
+  at_optimum();
+  guess(0.5, 0.0);
+  REQUIRE(qp.Solve(3e-5) == QpStatus::kSolved);
+  CHECK(qp.iterations() == right);
+  CHECK(right < cold);
+  // Wrong multipliers (large on the inactive rows, none on the active ones): their dual residual
+  // exceeds ‖g‖∞, and re-floored at 1e-2 the solve takes fewer iterations than from 3e-5
+  // (6 against 10 here).
+  guess(0.0, 500.0);
+  const QpStatus trusted = qp.Solve(3e-5);
+  const int trusted_iterations = qp.iterations();
+  guess(0.0, 500.0);
+  REQUIRE(qp.Solve(3e-5, 1e-2) == QpStatus::kSolved);
+  at_optimum();
+  CAPTURE(cold, right, trusted_iterations, qp.iterations());
+  CHECK((trusted != QpStatus::kSolved || qp.iterations() < trusted_iterations));
+}
+
 TEST_CASE("Riccati QP options are validated") {
   RiccatiQpOptions o;
   o.max_iterations = 0;
