@@ -38,6 +38,13 @@ bool HasSafetyVariable(const MpcProblem& p, int k) {
 // The relative cost gap to converged SQP was unchanged to three digits throughout (it is RTI's
 // linearization, ~6e-4 mean with biasing). The line search of the SQP step still guards a
 // capped QP's step.
+// - safety rows that tie: when the gaps of the left and right rows differ by less than
+//   kRtiSafetyTie (units of s), each takes half of μ rather than all on the smaller gap
+//   (within a tie the QP's step in e decides the side). Biasing + comfort: 2.28 -> 2.06 QP
+//   iterations per step, steps of 6 or more 61 -> 29; the bands 0.003 and 0.03 do the same,
+//   0.001 less. Converged SQP keeps the one-sided estimate, so that its iterates, and with
+//   them the default results, stay bit for bit.
+constexpr double kRtiSafetyTie = 0.01;
 constexpr double kRtiQpTolerance = 1e-6;
 constexpr int kRtiQpIterations = 15;
 constexpr double kRtiQpFloor = 3e-5;
@@ -100,6 +107,7 @@ void SqpSolver::BuildQp(const MpcProblem& p, const double* u) {
   const Weights& w = p.weights;
   const VehicleLimits& lim = p.vehicle;
   const double st = p.biasing.s_target;
+  const bool rti = mode_ == SqpMode::kRealTimeIteration;
   for (int k = 0; k <= N; ++k) {
     const StageData& d = stages_[k];
     const Stage& stage = p.stages[k];
@@ -174,6 +182,8 @@ void SqpSolver::BuildQp(const MpcProblem& p, const double* u) {
       const double mu = 2.0 * p.biasing.alpha * (st - d.s);  // multiplier of the binding row
       double binding_gap = INFINITY, binding_f2 = 0.0;
       int binding_row = -1;
+      double gaps[2];
+      int sides = 0;
       auto add = [&](const SideObject& o, double sign) {
         const double dist = o.d_ref + sign * d.e;
         const double bound = o.safety.Value(dist, st) + o.s_lon;
@@ -186,10 +196,16 @@ void SqpSolver::BuildQp(const MpcProblem& p, const double* u) {
           binding_row = q.rows;
           dm.lambda_guess[binding_row] = std::max(mu, 0.0);
         }
+        gaps[sides++] = bound - d.s;
         q.AddRow(c, bound - d.s);
       };
       if (stage.left) add(*stage.left, -1.0);
       if (stage.right) add(*stage.right, +1.0);
+      if (rti && sides == 2 && std::abs(gaps[0] - gaps[1]) < kRtiSafetyTie) {
+        // Both sides bind: which one takes μ after the step depends on the step in e, so
+        // each starts from half (RTI only, see kRtiSafetyTie).
+        dm.lambda_guess[q.rows - 2] = dm.lambda_guess[q.rows - 1] = 0.5 * std::max(mu, 0.0);
+      }
       if (k >= 1 && mu > 0.0) lateral_curvature += std::max(-mu * binding_f2, -wl);
     } else {
       q.H(kS, kS) = 1.0;  // s is not a variable here: Δs = 0

@@ -323,6 +323,29 @@ TEST_CASE("SQP-RTI: one iteration per warm-started call, converging over repeate
   CHECK(r.status == SolverStatus::kConverged);
 }
 
+TEST_CASE("SQP-RTI: safety rows that tie start from a split multiplier") {
+  // Between two equal objects, one on each side, both safety rows bind at the optimum and
+  // share its multiplier. RTI restarted from that optimum solves its QP in one iteration
+  // (3 allowed) because its estimates split the multiplier too; with all of it on one side
+  // (the estimate converged SQP uses) the QP takes 8.
+  MpcProblem p = LoadProblemFile(DataPath("left_pedestrian_biasing.json"));
+  int both = 0;
+  for (Stage& st : p.stages) {
+    st.e_lat_min = -st.e_lat_max;
+    if (st.left) st.right = st.left;
+    both += st.left.has_value();
+  }
+  REQUIRE(both > 10);
+  const SolverResult converged = MakeSolver("sqp")->Solve(p);
+  REQUIRE(converged.status == SolverStatus::kConverged);
+  SqpSolver rti(SolverOptions{}, SqpMode::kRealTimeIteration);
+  const SolverResult r = rti.Solve(p, &converged.z);
+  INFO(r.Report());
+  CHECK(r.Usable(1e-6));
+  CHECK(r.cost == Approx(converged.cost).epsilon(1e-6));
+  CHECK(rti.qp_iterations() <= 3);
+}
+
 TEST_CASE("SQP-RTI makes one iteration from a cold start too - and improves on the guess") {
   const MpcProblem p = LoadProblemFile(DataPath("left_pedestrian_biasing.json"));
   const SolverResult a = MakeSolver("sqp-rti")->Solve(p);
