@@ -24,8 +24,13 @@ bool HasSafetyVariable(const MpcProblem& p, int k) {
 // Real-time iteration solves its one QP less exactly than converged SQP does, since that QP's
 // step is all it takes. Measured on the recorded SUMO sequences (bench/problems, 720
 // warm-started steps, each with and without the comfort rows; `clearance bench`):
-// - tolerance: at the QP's general 1e-10 and cap 60 the RTI QP took 4.7 iterations per step
-//   and 60 on one (1.4 ms); at 1e-8 3.8, at 1e-6 3.65, no step capped.
+// - tolerance (t and λ complementarity, primal residual): at the QP's general 1e-10 and cap 60
+//   the RTI QP took 4.7 iterations per step and 60 on one (1.4 ms); at 1e-8 3.8, at 1e-6 3.65,
+//   no step capped. 1e-5 ends RTI's repeated-call fixed point 2e-6 above the SQP cost.
+// - dual tolerance (relative to max(1, ‖g‖∞)): the QP's general 1e-8 was what kept 266 of the
+//   720 steps with the comfort rows at a second iteration. At 1e-4, biasing + comfort 2.06 ->
+//   1.61 iterations per step, biasing 1.85 -> 1.37; noisy car (below) 5.67 -> 5.18. Beyond
+//   1e-4 the primal tests decide (3e-4 and 1e-3: 1.48 both).
 // - warm-start floor: the QP starts from the multiplier estimates of the iterate (the row
 //   that binds takes its marginal cost) and from t = b, both floored (RiccatiQp::Solve).
 //   Converged SQP floors its first QP at 1e-2 (kQpFirstFloor); RTI at 3e-5, next to the
@@ -34,18 +39,21 @@ bool HasSafetyVariable(const MpcProblem& p, int k) {
 //   Biasing + comfort: 3.7 -> 2.3 QP iterations per step, about a fifth less mean solve time
 //   (README). On the noisy car (closed_loop_bench --car, parked_cars, 1000 steps) 6.3 -> 5.7.
 //   Without the residual test the 3e-5 floor gave 9.3 there (a fifth of the steps capped), and
-//   the 20-call convergence test from a zero-input start failed (every QP capped).
-// The relative cost gap to converged SQP was unchanged to three digits throughout (it is RTI's
-// linearization, ~6e-4 mean with biasing). The line search of the SQP step still guards a
-// capped QP's step.
+//   the 20-call convergence test from a zero-input start failed (every QP capped). With the
+//   dual tolerance at 1e-4, floors 1e-5 to 1e-6 save 2-5 % of the bench's iterations but cap
+//   more QPs on the car (46-55 of 1000 against 37).
 // - safety rows that tie: when the gaps of the left and right rows differ by less than
 //   kRtiSafetyTie (units of s), each takes half of μ rather than all on the smaller gap
 //   (within a tie the QP's step in e decides the side). Biasing + comfort: 2.28 -> 2.06 QP
 //   iterations per step, steps of 6 or more 61 -> 29; the bands 0.003 and 0.03 do the same,
 //   0.001 less. Converged SQP keeps the one-sided estimate, so that its iterates, and with
 //   them the default results, stay bit for bit.
+// The relative cost gap to converged SQP was unchanged to three digits throughout (it is RTI's
+// linearization, ~6e-4 mean with biasing; nominal: at most 4e-8). The line search of the SQP
+// step still guards a capped QP's step.
 constexpr double kRtiSafetyTie = 0.01;
 constexpr double kRtiQpTolerance = 1e-6;
+constexpr double kRtiQpDualTolerance = 1e-4;
 constexpr int kRtiQpIterations = 15;
 constexpr double kRtiQpFloor = 3e-5;
 // The first QP of a warm-started converged-SQP call; RTI's when it distrusts its estimates.
@@ -55,6 +63,7 @@ RiccatiQpOptions QpOptionsFor(SqpMode mode) {
   RiccatiQpOptions o;
   if (mode == SqpMode::kRealTimeIteration) {
     o.tolerance = kRtiQpTolerance;
+    o.dual_tolerance = kRtiQpDualTolerance;
     o.max_iterations = kRtiQpIterations;
   }
   return o;
