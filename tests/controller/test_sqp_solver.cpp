@@ -327,7 +327,7 @@ TEST_CASE("SQP-RTI: safety rows that tie start from a split multiplier") {
   // Between two equal objects, one on each side, both safety rows bind at the optimum and
   // share its multiplier. RTI restarted from that optimum solves its QP in one iteration
   // (3 allowed) because its estimates split the multiplier too; with all of it on one side
-  // (the estimate converged SQP uses) the QP takes 8.
+  // (the estimate converged SQP uses) the QP takes 6 (8 at the general dual tolerance).
   MpcProblem p = LoadProblemFile(DataPath("left_pedestrian_biasing.json"));
   int both = 0;
   for (Stage& st : p.stages) {
