@@ -6,6 +6,7 @@ add_library(clearance_plant STATIC
   kinematic_plant.cpp
   dynamic_bicycle.cpp
   plant_config.cpp
+  curvature_step.cpp
 )
 target_include_directories(clearance_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(clearance_plant PUBLIC clearance_controller clearance_common)

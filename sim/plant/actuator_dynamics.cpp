@@ -11,6 +11,7 @@ void ActuatorConfig::Validate(const std::string& where) const {
   RequireNonNegative(max_kappa_rate, where + ".max_kappa_rate");
   RequireNonNegative(max_kappa, where + ".max_kappa");
   RequireInRange(steer_offset, -0.2, 0.2, where + ".steer_offset");
+  RequireInRange(understeer_gradient, -0.05, 0.05, where + ".understeer_gradient");
 }
 
 bool ActuatorConfig::IsIdeal() const {
@@ -47,10 +48,11 @@ double ActuatorDynamics::CommandAt(double t) const {
 
 double ActuatorDynamics::CommandedKappaDes(double t) const { return CommandAt(t); }
 
-double ActuatorDynamics::KappaRate(double t, double kappa) const {
+double ActuatorDynamics::KappaRate(double t, double kappa, double v) const {
   double target = CommandAt(t - config_.steer_delay);
-  if (config_.steer_offset != 0.0) {
-    target = std::tan(std::atan(target * wheelbase_) + config_.steer_offset) / wheelbase_;
+  if (config_.steer_offset != 0.0 || config_.understeer_gradient != 0.0) {
+    const double angle = std::atan(target * wheelbase_) + config_.understeer_gradient * v * v * target;
+    target = std::tan(angle + config_.steer_offset) / wheelbase_;
   }
   if (config_.max_kappa > 0.0) target = std::clamp(target, -config_.max_kappa, config_.max_kappa);
   double rate = (target - kappa) / tau_;

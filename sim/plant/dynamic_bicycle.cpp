@@ -27,6 +27,11 @@ void DynamicBicycleParams::Validate(const std::string& where, double wheelbase) 
   }
 }
 
+double UndersteerGradient(const DynamicBicycleParams& p, double wheelbase) {
+  const double lf = p.cg_to_front_axle, lr = wheelbase - lf;
+  return p.mass * (lr / p.cornering_stiffness_front - lf / p.cornering_stiffness_rear) / wheelbase;
+}
+
 DynamicBicyclePlant::DynamicBicyclePlant(const DynamicBicycleParams& params, const ActuatorConfig& actuator,
                                          const LongitudinalConfig& longitudinal, double controller_tau,
                                          double wheelbase, double substep, const State& x0, double speed)
@@ -54,7 +59,7 @@ double DynamicBicyclePlant::Blend(double vx) const {
 DynamicBicyclePlant::Vector6 DynamicBicyclePlant::Derivative(const Vector6& z, double t, double vx,
                                                              double ax) const {
   const double psi = z(2), vy = z(3), r = z(4), kappa_s = z(5);
-  const double kappa_rate = actuator_.KappaRate(t, kappa_s);
+  const double kappa_rate = actuator_.KappaRate(t, kappa_s, vx);
   const double lambda = Blend(vx);
   double vy_dot = 0.0, r_dot = 0.0;
   if (lambda > 0.0) {

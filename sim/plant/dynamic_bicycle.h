@@ -55,6 +55,11 @@ inline constexpr DoubleField<DynamicBicycleParams> kDynamicBicycleFields[] = {
     {"blend_speed_high", &DynamicBicycleParams::blend_speed_high},
 };
 
+/// The understeer gradient K = m (l_r / C_f − l_f / C_r) / L [rad/(m/s²)] of the linear model:
+/// at steady state δ = L κ + K v² κ (Rajamani 2012, §3.3). What `plant.actuator.
+/// understeer_gradient` should be set to for the car to drive the commanded curvature.
+double UndersteerGradient(const DynamicBicycleParams& p, double wheelbase);
+
 class DynamicBicyclePlant final : public Plant {
  public:
   DynamicBicyclePlant(const DynamicBicycleParams& params, const ActuatorConfig& actuator,

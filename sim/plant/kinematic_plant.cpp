@@ -51,7 +51,7 @@ void KinematicPlant::Step(double u, const SpeedCommand& speed, double duration) 
     // Speed linear over the sub-step (exact for the longitudinal model's piecewise-linear a).
     auto f = [&](const Pose& q, double s) {
       const double v = v0 + (v1 - v0) * (s / h);
-      return Pose(v * std::cos(q(2)), v * std::sin(q(2)), v * q(3), actuator_.KappaRate(t0 + s, q(3)));
+      return Pose(v * std::cos(q(2)), v * std::sin(q(2)), v * q(3), actuator_.KappaRate(t0 + s, q(3), v));
     };
     const Pose k1 = f(p, 0.0);
     const Pose k2 = f(p + 0.5 * h * k1, 0.5 * h);

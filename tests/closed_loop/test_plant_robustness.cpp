@@ -3,8 +3,9 @@
 //   - steering dead time 0.15 s on the straight at 8 m/s from a 5 cm offset: without
 //     compensation a sustained zig-zag (≥ 6 sign changes of e per 10 s after the first 5 s);
 //     with controller.delay_compensation 0.15 it decays (≤ 2 sign changes, max |e| < 1 cm);
-//   - two_pedestrians (paper Fig. 5) on the dynamic single-track car at 8 and 13.9 m/s: no
-//     collision, tube violation ≤ 0.05 m, biasing still gains ≥ 0.4 m of minimum clearance;
+//   - two_pedestrians (paper Fig. 5) on the dynamic single-track car at 8 and 13.9 m/s, the
+//     controller matched to it (understeer feedforward, measured lag): no collision, tube
+//     violation ≤ 0.05 m, biasing still gains ≥ 0.4 m of minimum clearance;
 //   - crossing_pedestrian with longitudinal dynamics: the recorded longitudinal jerk stays
 //     within the configured limit, the ego still yields and drives on, no collision (the
 //     ideal car's speed steps: ~130 m/s³);
@@ -15,6 +16,7 @@
 #include <catch2/catch.hpp>
 
 #include "closed_loop_fixtures.h"
+#include "curvature_step.h"
 #include "metrics.h"
 #include "run_outputs.h"
 #include "run_summary.h"
@@ -53,14 +55,18 @@ TEST_CASE("closed loop: two_pedestrians on the dynamic bicycle at 8 and 13.9 m/s
   const double speed = GENERATE(8.0, 13.9);
   CAPTURE(speed);
   Scenario s = LoadNamed("two_pedestrians");
-  s.plant.model = PlantModel::kDynamicBicycle;
   s.ego.start_speed = speed;
   s.planner.target_speed = speed;
-  // Known problem (README, issue 11's section): at 13.9 m/s on the dynamic bicycle the MPC's
-  // comfort rows (on by default) make the loop oscillate with growing amplitude after the
-  // biasing manoeuvre (tube violated by 0.9 m), even with limits that never bind. This test
-  // keeps checking the paper's controller on that car; at 8 m/s with the rows as configured.
-  if (speed > 10.0) s.controller.comfort.enabled = false;
+  // The controller matched to the car, as docs/scenario_format.md ("Matching the controller to
+  // the car") describes: the steering adds the car's understeer feedforward, and the MPC's
+  // curvature lag is the car's measured 63 % rise time (0.35 s at 8 m/s, 0.38 s at 13.9 m/s,
+  // against the actuator's own 0.25 s). Comfort rows on (the default). Unmatched (τ 0.25 s, no
+  // feedforward) the loop oscillates at 13.9 m/s and leaves the tube by 0.9 m (README).
+  s.plant.model = PlantModel::kDynamicBicycle;
+  s.plant.actuator.tau = s.controller.vehicle.tau;
+  s.plant.actuator.understeer_gradient = UndersteerGradient(s.plant.dynamic_bicycle, s.plant.wheelbase);
+  s.controller.vehicle.tau = MeasureCurvatureStep(s.plant, s.controller.vehicle.tau, speed).rise_63;
+  REQUIRE(s.controller.comfort.enabled);
   s.controller.biasing.enabled = false;
   const Run off = RunConfigured(s);
   s.controller.biasing.enabled = true;

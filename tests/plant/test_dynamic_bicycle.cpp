@@ -3,9 +3,11 @@
 
 #include <cmath>
 
+#include <Eigen/LU>
 #include <catch2/catch.hpp>
 
 #include "dynamic_bicycle.h"
+#include "curvature_step.h"
 #include "kinematic_plant.h"
 
 using namespace clearance;
@@ -30,8 +32,7 @@ TEST_CASE("dynamic bicycle: steady cornering at 13.9 m/s has the linear-tyre und
   DynamicBicyclePlant car = Make(v, kappa_s);
   for (int k = 0; k < 100; ++k) car.Step(0.0, SpeedCommand{v, v}, kTs);  // 5 s: the transient is over
   // r = v δ / (L + K v²), K = m (l_r / C_f − l_f / C_r) / L (Rajamani 2012, eq. 3.xx).
-  const double lf = p.cg_to_front_axle, lr = kWheelbase - lf;
-  const double K = p.mass * (lr / p.cornering_stiffness_front - lf / p.cornering_stiffness_rear) / kWheelbase;
+  const double K = UndersteerGradient(p, kWheelbase);
   REQUIRE(K > 0.0);  // an understeering car
   const double delta = std::atan(kappa_s * kWheelbase);
   const double r_expected = v * delta / (kWheelbase + K * v * v);
@@ -72,4 +73,44 @@ TEST_CASE("dynamic bicycle: through the blend and down to standstill it stays fi
   const State at_rest = car.state();
   for (int k = 0; k < 20; ++k) car.Step(0.0, SpeedCommand{0.0, 0.0}, kTs);
   CHECK((car.state().head<3>() - at_rest.head<3>()).norm() < 1e-9);
+}
+
+TEST_CASE("curvature step response: the first-order lag's τ, and the dynamic car's lag, gain and feedforward") {
+  // The kinematic car with a first-order actuator: gain 1, both delay measures τ.
+  PlantConfig kinematic;
+  kinematic.actuator.tau = kTau;
+  const CurvatureStepResponse lag = MeasureCurvatureStep(kinematic, kTau, 8.0);
+  CHECK(lag.gain == Approx(1.0).epsilon(1e-6));
+  CHECK(lag.mean_delay == Approx(kTau).margin(0.002));
+  CHECK(lag.rise_63 == Approx(kTau).margin(0.002));
+
+  // The dynamic car: the yaw dynamics add to the actuator's lag the mean delay −G'(0)/G(0) of
+  // G(s) = r(s)/δ(s) of the linear single-track model (Rajamani 2012, eq. 2.31), and it drives
+  // 1/(1 + K v²/L) of the commanded curvature unless the actuator adds the understeer feedforward.
+  const DynamicBicycleParams p;
+  const double K = UndersteerGradient(p, kWheelbase);
+  CHECK(K == Approx(4.16e-3).epsilon(0.01));  // docs/scenario_format.md: 2.3 deg/g
+  const double lf = p.cg_to_front_axle, lr = kWheelbase - lf;
+  const double cf = p.cornering_stiffness_front, cr = p.cornering_stiffness_rear;
+  for (const double v : {8.0, 13.9}) {
+    CAPTURE(v);
+    Eigen::Matrix2d A;
+    A << -(cf + cr) / (p.mass * v), -v - (cf * lf - cr * lr) / (p.mass * v),
+        -(lf * cf - lr * cr) / (p.yaw_inertia * v), -(lf * lf * cf + lr * lr * cr) / (p.yaw_inertia * v);
+    const Eigen::Vector2d x1 = A.inverse() * Eigen::Vector2d(cf / p.mass, lf * cf / p.yaw_inertia);
+    const Eigen::Vector2d x2 = A.inverse() * x1;
+    const double yaw_delay = -x2(1) / x1(1);
+    for (const bool feedforward : {false, true}) {
+      CAPTURE(feedforward);
+      PlantConfig car;
+      car.model = PlantModel::kDynamicBicycle;
+      car.actuator.tau = kTau;
+      if (feedforward) car.actuator.understeer_gradient = K;
+      const CurvatureStepResponse r = MeasureCurvatureStep(car, kTau, v);
+      CHECK(r.gain == Approx(feedforward ? 1.0 : 1.0 / (1.0 + K * v * v / kWheelbase)).epsilon(0.005));
+      CHECK(r.mean_delay == Approx(kTau + yaw_delay).margin(0.002));
+      CHECK(r.rise_63 > r.mean_delay);
+      CHECK(r.rise_63 < r.mean_delay + 0.03);
+    }
+  }
 }
