@@ -5,7 +5,7 @@
 # `robustness`) gives per perturbation the clearance, tube violation, oscillation (sign changes
 # of e and u per 10 s after the first 5 s) and comfort. Format: docs/suites.md, "Perturbations".
 #   clearance suite scenarios/robustness_suite.yaml --out results/robustness
-# 3 scenarios × 14 perturbations × nominal/biasing = 84 runs.
+# 3 scenarios × 16 perturbations × nominal/biasing = 96 runs.
 version: 1
 name: robustness
 description: Fig. 5, parked cars and a zebra crossing under steering delay, lag mismatch, a dynamic single-track car, longitudinal dynamics and sensing noise
@@ -28,6 +28,13 @@ perturbations:
   - name: dynamic_13.9
     ego: {start_speed: 13.9, target_speed: 13.9}
     plant: {model: dynamic_bicycle}
+  # The same car at 13.9 m/s with the controller matched to it (docs/scenario_format.md,
+  # "Matching the controller to the car"): the steering adds the understeer feedforward, and the
+  # MPC's curvature lag is the car's measured 63 % rise time, 0.38 s (its actuator: 0.25 s).
+  - name: dynamic_13.9_matched
+    ego: {start_speed: 13.9, target_speed: 13.9}
+    plant: {model: dynamic_bicycle, actuator: {tau: 0.25, understeer_gradient: 0.00416}}
+    controller: {vehicle: {tau: 0.38}}
   # The speed as a state of the car: first-order speed loop, acceleration and jerk limits.
   - {name: longitudinal, plant: {longitudinal: {enabled: true}}}
   # Sensing noise: the issue's pose noise (2 cm, 0.2°, κ 5e-4) with speed and agent noise, and
@@ -53,5 +60,14 @@ perturbations:
   - name: car_8
     plant: {model: dynamic_bicycle, actuator: {steer_delay: 0.1}, longitudinal: {enabled: true}}
     controller: {delay_compensation: 0.1}
+    sensing: {position_noise: 0.02, heading_noise: 0.0035, curvature_noise: 0.0005, speed_noise: 0.05,
+              agent_position_noise: 0.05, agent_velocity_noise: 0.1}
+  # `car` with the controller matched to the car as in dynamic_13.9_matched (the 0.1 s dead
+  # time stays with the delay compensation).
+  - name: car_matched
+    ego: {start_speed: 13.9, target_speed: 13.9}
+    plant: {model: dynamic_bicycle, actuator: {steer_delay: 0.1, tau: 0.25, understeer_gradient: 0.00416},
+            longitudinal: {enabled: true}}
+    controller: {delay_compensation: 0.1, vehicle: {tau: 0.38}}
     sensing: {position_noise: 0.02, heading_noise: 0.0035, curvature_noise: 0.0005, speed_noise: 0.05,
               agent_position_noise: 0.05, agent_velocity_noise: 0.1}

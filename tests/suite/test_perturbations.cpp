@@ -132,7 +132,7 @@ TEST_CASE("perturbations: manifests carry them and the report has the robustness
 TEST_CASE("perturbations: the committed robustness and delay-sweep suites read and expand as documented") {
   const std::string dir = std::string(CLEARANCE_SOURCE_DIR) + "/scenarios/";
   const std::vector<SuiteUnit> robust = ExpandSuite(LoadSuiteFile(dir + "robustness_suite.yaml"));
-  REQUIRE(robust.size() == 3 * 14);  // 84 runs with both variants, as its header says
+  REQUIRE(robust.size() == 3 * 16);  // 96 runs with both variants, as its header says
   for (const SuiteUnit& u : robust) {
     CAPTURE(u.name);
     if (u.perturbation == "delay_0.2_comp") {
@@ -144,6 +144,11 @@ TEST_CASE("perturbations: the committed robustness and delay-sweep suites read a
       CHECK(u.scenario.plant.longitudinal.enabled);
       CHECK(u.scenario.ego.start_speed == 13.9);
       CHECK(u.scenario.sensing.position_noise == 0.02);
+    }
+    if (u.perturbation == "car_matched") {
+      CHECK(u.scenario.plant.actuator.understeer_gradient == 0.00416);
+      CHECK(u.scenario.controller.vehicle.tau == 0.38);
+      CHECK(u.scenario.controller.delay_compensation == 0.1);
     }
     if (u.perturbation == "ideal") CHECK(u.scenario.plant.IsDefault());
   }
