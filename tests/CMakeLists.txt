@@ -204,6 +204,11 @@ add_test(NAME cli_run_input COMMAND ${CMAKE_COMMAND}
   -DCLEARANCE=$<TARGET_FILE:clearance> -DMAPS=${PROJECT_SOURCE_DIR}/maps -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_run_input
   -P ${CMAKE_CURRENT_SOURCE_DIR}/closed_loop/cli_run_input_test.cmake)
 set_tests_properties(cli_run_input PROPERTIES LABELS closed_loop TIMEOUT 300)
+# `clearance identify`: a car's steering response and the settings that match the controller to it.
+add_test(NAME cli_identify COMMAND ${CMAKE_COMMAND}
+  -DCLEARANCE=$<TARGET_FILE:clearance> -DMAPS=${PROJECT_SOURCE_DIR}/maps -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_identify
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/closed_loop/cli_identify_test.cmake)
+set_tests_properties(cli_identify PROPERTIES LABELS cli TIMEOUT 120)
 add_test(NAME cli_output_dirs COMMAND ${CMAKE_COMMAND}
   -DCLEARANCE=$<TARGET_FILE:clearance> -DSCENARIOS=${PROJECT_SOURCE_DIR}/scenarios
   -DMAPS=${PROJECT_SOURCE_DIR}/maps -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_output_dirs

@@ -19,6 +19,7 @@ void AddReportCommand(CLI::App& app, Runner* run);
 void AddBenchCommand(CLI::App& app, Runner* run);
 void AddCompareCommand(CLI::App& app, Runner* run);
 void AddReplayCommand(CLI::App& app, Runner* run);
+void AddIdentifyCommand(CLI::App& app, Runner* run);
 
 /// "gui_6.00s.png": the file a sumo-gui screenshot at simulated time t [s] is written to.
 std::string GuiScreenshotName(double t);

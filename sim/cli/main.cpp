@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   clearance::cli::AddRunCommand(app, &run);
   clearance::cli::AddSuiteCommand(app, &run);
   clearance::cli::AddReplayCommand(app, &run);
+  clearance::cli::AddIdentifyCommand(app, &run);
 #endif
   clearance::cli::AddReportCommand(app, &run);
   clearance::cli::AddBenchCommand(app, &run);
