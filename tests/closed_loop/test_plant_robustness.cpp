@@ -5,13 +5,15 @@
 //     with controller.delay_compensation 0.15 it decays (≤ 2 sign changes, max |e| < 1 cm);
 //   - two_pedestrians (paper Fig. 5) on the dynamic single-track car at 8 and 13.9 m/s, the
 //     controller matched to it (understeer feedforward, measured lag): no collision, tube
-//     violation ≤ 0.05 m, biasing still gains ≥ 0.4 m of minimum clearance;
+//     violation ≤ 0.05 m, biasing still gains ≥ 0.4 m of minimum clearance; parked_cars and
+//     crossing_pedestrian the same way at 13.9 m/s: inside the tube, biasing gains ≥ 0.3 m;
 //   - crossing_pedestrian with longitudinal dynamics: the recorded longitudinal jerk stays
 //     within the configured limit, the ego still yields and drives on, no collision (the
 //     ideal car's speed steps: ~130 m/s³);
 //   - sensing noise: the same scenario and seed see the same noise (identical outputs).
 
 #include <algorithm>
+#include <string>
 
 #include <catch2/catch.hpp>
 
@@ -51,22 +53,31 @@ TEST_CASE("closed loop: 0.15 s steering delay zig-zags without compensation and 
   CHECK(b.max_abs_e < 0.01);
 }
 
+namespace {
+
+// The dynamic bicycle at `speed`, with the controller matched to it as docs/scenario_format.md
+// ("Matching the controller to the car") describes: the steering adds the car's understeer
+// feedforward, and the MPC's curvature lag is the car's measured 63 % rise time (0.35 s at
+// 8 m/s, 0.38 s at 13.9 m/s, against the actuator's own 0.25 s). Comfort rows on (the default).
+void DriveMatchedDynamicBicycle(Scenario* s, double speed) {
+  s->ego.start_speed = speed;
+  s->planner.target_speed = speed;
+  s->plant.model = PlantModel::kDynamicBicycle;
+  s->plant.actuator.tau = s->controller.vehicle.tau;
+  s->plant.actuator.understeer_gradient = UndersteerGradient(s->plant.dynamic_bicycle, s->plant.wheelbase);
+  s->controller.vehicle.tau = MeasureCurvatureStep(s->plant, s->controller.vehicle.tau, speed).rise_63;
+  REQUIRE(s->controller.comfort.enabled);
+}
+
+}  // namespace
+
 TEST_CASE("closed loop: two_pedestrians on the dynamic bicycle at 8 and 13.9 m/s", "[closed_loop]") {
   const double speed = GENERATE(8.0, 13.9);
   CAPTURE(speed);
   Scenario s = LoadNamed("two_pedestrians");
-  s.ego.start_speed = speed;
-  s.planner.target_speed = speed;
-  // The controller matched to the car, as docs/scenario_format.md ("Matching the controller to
-  // the car") describes: the steering adds the car's understeer feedforward, and the MPC's
-  // curvature lag is the car's measured 63 % rise time (0.35 s at 8 m/s, 0.38 s at 13.9 m/s,
-  // against the actuator's own 0.25 s). Comfort rows on (the default). Unmatched (τ 0.25 s, no
-  // feedforward) the loop oscillates at 13.9 m/s and leaves the tube by 0.9 m (README).
-  s.plant.model = PlantModel::kDynamicBicycle;
-  s.plant.actuator.tau = s.controller.vehicle.tau;
-  s.plant.actuator.understeer_gradient = UndersteerGradient(s.plant.dynamic_bicycle, s.plant.wheelbase);
-  s.controller.vehicle.tau = MeasureCurvatureStep(s.plant, s.controller.vehicle.tau, speed).rise_63;
-  REQUIRE(s.controller.comfort.enabled);
+  // Unmatched (τ 0.25 s, no feedforward) the loop oscillates at 13.9 m/s and leaves the tube by
+  // 0.9 m (README).
+  DriveMatchedDynamicBicycle(&s, speed);
   s.controller.biasing.enabled = false;
   const Run off = RunConfigured(s);
   s.controller.biasing.enabled = true;
@@ -85,6 +96,26 @@ TEST_CASE("closed loop: two_pedestrians on the dynamic bicycle at 8 and 13.9 m/s
   CHECK(max_speed >= std::min(speed, 13.89) - 0.01);
 }
 
+TEST_CASE("closed loop: parked_cars and crossing_pedestrian on the matched dynamic bicycle at 13.9 m/s keep the tube",
+          "[closed_loop]") {
+  // Unmatched, with biasing, parked_cars leaves the tube by 0.64 m and passes a parked car at
+  // 0.054 m, crossing_pedestrian leaves it by 0.39 m (README, the robustness suite).
+  const std::string name = GENERATE(std::string("parked_cars"), std::string("crossing_pedestrian"));
+  CAPTURE(name);
+  Scenario s = LoadNamed(name);
+  DriveMatchedDynamicBicycle(&s, 13.9);
+  s.controller.biasing.enabled = false;
+  const Run off = RunConfigured(s);
+  s.controller.biasing.enabled = true;
+  const Run on = RunConfigured(s);
+  for (const Run* r : {&off, &on}) {
+    CHECK(r->metrics.collisions == 0);
+    CHECK(r->metrics.max_tube_violation <= 0.05);
+  }
+  CAPTURE(off.metrics.min_clearance, on.metrics.min_clearance);
+  CHECK(on.metrics.min_clearance >= off.metrics.min_clearance + 0.3);
+}
+
 TEST_CASE("closed loop: crossing_pedestrian with longitudinal dynamics keeps the jerk limit", "[closed_loop]") {
   Scenario s = LoadNamed("crossing_pedestrian");
   s.plant.longitudinal.enabled = true;
@@ -96,9 +127,10 @@ TEST_CASE("closed loop: crossing_pedestrian with longitudinal dynamics keeps the
     CHECK(r.metrics.collisions == 0);
     // Nominal: inside the tube. Biasing: the MPC moves the car toward the centre line, to the
     // tube's edge, while it brakes for the pedestrians; stopping 1 m later than the ideal car
-    // (jerk-limited braking), it leaves the zebra's narrower tube by 0.14 m when it drives off
-    // (README, issue 10 measurements). Asserted as measured, so that it cannot get worse unseen.
-    CHECK(r.metrics.max_tube_violation <= (biasing ? 0.2 : 0.05));
+    // (jerk-limited braking), it leaves the zebra's narrower tube by 0.083 m when it drives off
+    // (README, issue 10 measurements; 0.14 m before the comfort rows). Bounded so that it cannot
+    // get much worse unseen.
+    CHECK(r.metrics.max_tube_violation <= (biasing ? 0.12 : 0.05));
     CAPTURE(r.metrics.max_abs_longitudinal_jerk, r.metrics.max_abs_longitudinal_accel);
     // The recorded jerk is a weighted mean of the car's: within its limit (to rounding).
     CHECK(r.metrics.max_abs_longitudinal_jerk <= limit * (1 + 1e-9));
