@@ -138,6 +138,7 @@ ClosedLoopResult RunClosedLoop(const Scenario& scenario, World& world, const Clo
     PlannerInput in;
     in.time = world.time();
     in.ego = measured.state;
+    in.signal = [&world](const std::string& lane) { return world.LinkSignal(lane); };
     // With longitudinal dynamics the planner continues its previous speed plan while the car
     // follows it (longitudinal_dynamics.h), else it plans from the measured speed.
     in.speed = speed_is_state && std::abs(measured.speed - speed_reference) <= scenario.plant.longitudinal.replan_threshold

@@ -1,7 +1,7 @@
 #pragma once
 // What the closed loop needs from the simulated world, and all it may know of it: the road, the
-// ego's start, commanding the ego's next pose, stepping, perceiving the other agents,
-// collisions and whether the ego is still on the network. SumoWorld (sim/world) implements it
+// ego's start, commanding the ego's next pose, stepping, perceiving the other agents and the
+// traffic lights, collisions and whether the ego is still on the network. SumoWorld (sim/world) implements it
 // with SUMO; tests implement it with scripted agents, without SUMO. Two optional parts: every
 // agent as it truly is (recorded for trajectories.csv and replays) and a view of the plan (drawn
 // by sumo-gui); neither may change what the world simulates.
@@ -41,6 +41,12 @@ class World {
   virtual std::vector<std::string> EgoCollisions() const = 0;
   /// False once the ego has left the drivable network (or the simulation).
   virtual bool EgoOnNetwork() const = 0;
+  /// The traffic-light signal for entering a junction by `internal_lane` (traffic_light.h's
+  /// SignalQuery), '\0' where no light controls it: always, by default.
+  virtual char LinkSignal(const std::string& internal_lane) const {
+    (void)internal_lane;
+    return '\0';
+  }
 
   /// Every agent in the world now, at any distance and as it truly is (not as perceived),
   /// sorted by id: what trajectories.csv records. None by default.

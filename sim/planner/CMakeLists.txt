@@ -12,6 +12,7 @@ add_library(clearance_planner STATIC
   safety_speed.cpp
   lateral_reach.cpp
   speed_profile.cpp
+  traffic_light.cpp
   stage_builder.cpp
   planner.cpp
 )

@@ -118,7 +118,9 @@ struct Planner::Impl {
     }
     const SpeedPlan speed = PlanSpeed(path, speed_limit, settings, ego, horizon, in.objects, extents, shift, reach,
                                       s0, in.speed, in.ego(kKappa), &passing,
-                                      settings.speed_from_safety.enabled ? &safety_cap : nullptr);
+                                      settings.speed_from_safety.enabled ? &safety_cap : nullptr,
+                                      TrafficLightStop(path, in.signal, s0, ego.front(), in.speed, settings.max_decel,
+                                                       settings.static_lookahead));
     StagePlan stages = BuildStages(path, shift, settings, ego, speed, predicted, selection, &passing);
     if (settings.speed_from_safety.enabled) RememberSelection(speed, stages, in.objects);
 

@@ -32,6 +32,7 @@
 #include "route_path.h"
 #include "speed_profile.h"
 #include "stage_builder.h"
+#include "traffic_light.h"
 
 namespace clearance::sim {
 
@@ -40,6 +41,7 @@ struct PlannerInput {
   State ego = State::Zero();   ///< rear-axle state of the ego
   double speed = 0.0;          ///< current ego speed [m/s]
   std::vector<ObservedObject> objects;  ///< as perceived now; the planner predicts them
+  SignalQuery signal;  ///< traffic-light signals of the junctions ahead; empty: no lights
   /// The MPC's predicted lateral errors e_0..e_N of the last solve, against the previous plan's
   /// stages (for speed_from_safety); empty when there is none (first step, solver fallback).
   std::vector<double> predicted_e_lat;

@@ -161,7 +161,7 @@ SpeedPlan PlanSpeed(const RoutePath& path, const PathSpeedLimit& limit, const Pl
                     const EgoFootprint& ego, const Horizon& horizon, const std::vector<ObservedObject>& objects,
                     const std::vector<std::vector<PathExtent>>& ext, const ReferenceShift& shift,
                     const LateralReach& reach, double s0, double speed, double ego_kappa,
-                    const OvertakeManoeuvre* overtake, const SafetySpeedCap* safety_cap) {
+                    const OvertakeManoeuvre* overtake, const SafetySpeedCap* safety_cap, double light_stop) {
   const int N = horizon.N;
   const double Ts = horizon.Ts;
   const double front = ego.front();
@@ -217,7 +217,7 @@ SpeedPlan PlanSpeed(const RoutePath& path, const PathSpeedLimit& limit, const Pl
     }
     walks_ahead[i] = along;
   }
-  double s_stop = std::numeric_limits<double>::infinity();
+  double s_stop = light_stop;
   for (size_t i = 0; i < objects.size(); ++i) {
     if (objects[i].object_class != ObjectClass::kPedestrian || walks_ahead[i]) continue;
     for (int k = 0; k <= N; ++k) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <set>
 
 #include <fmt/format.h>
@@ -50,6 +51,10 @@ struct SumoWorld::Impl {
   std::vector<std::string> collisions;
 
   bool ego_started = false;
+  // The traffic lights' controlled links by their via (first internal) lane: light id and link
+  // index. Read on the first LinkSignal query; empty on networks without lights.
+  mutable std::map<std::string, std::pair<std::string, int>> signal_links;
+  mutable bool signal_links_read = false;
 
   // One SUMO step. What libsumo prints meanwhile is captured: part of the message if the step
   // fails, otherwise passed on after a "SUMO: " prefix.
@@ -254,5 +259,22 @@ std::string SumoWorld::EgoLane() const {
 }
 
 bool SumoWorld::EgoOnNetwork() const { return !EgoLane().empty(); }
+
+char SumoWorld::LinkSignal(const std::string& internal_lane) const {
+  Impl& m = *impl_;
+  if (!m.signal_links_read) {
+    for (const std::string& tls : libsumo::TrafficLight::getIDList()) {
+      const std::vector<std::vector<libsumo::TraCILink>> links = libsumo::TrafficLight::getControlledLinks(tls);
+      for (size_t i = 0; i < links.size(); ++i) {
+        for (const libsumo::TraCILink& l : links[i]) m.signal_links.emplace(l.viaLane, std::make_pair(tls, int(i)));
+      }
+    }
+    m.signal_links_read = true;
+  }
+  const auto it = m.signal_links.find(internal_lane);
+  if (it == m.signal_links.end()) return '\0';
+  const std::string state = libsumo::TrafficLight::getRedYellowGreenState(it->second.first);
+  return it->second.second < static_cast<int>(state.size()) ? state[it->second.second] : '\0';
+}
 
 }  // namespace clearance::sim

@@ -47,6 +47,8 @@ class SumoWorld final : public World {
   std::vector<std::string> EgoCollisions() const override;
   std::vector<ObservedObject> Perceive(const State& ego) const override;
   bool EgoOnNetwork() const override;
+  /// From SUMO's controlled links (by their via lane) and their red-yellow-green state now.
+  char LinkSignal(const std::string& internal_lane) const override;
   /// Every vehicle and person but the ego, at any distance (the perception without its range).
   std::vector<ObservedObject> AllAgents() const override;
   /// With settings.gui.enabled: draws the tube, reference and predicted path in sumo-gui.

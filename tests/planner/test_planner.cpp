@@ -451,6 +451,58 @@ TEST_CASE("planner: closed loop through the L-junction to the route end") {
   CHECK(pose.x == Approx(70.0).margin(0.01));  // on JB's centreline
 }
 
+TEST_CASE("planner: stops before a junction while its light is red, drives on at green") {
+  // The L-junction's entering link (internal lane :J_0_0) is signalised: red until t = 20 s,
+  // then green. Following its own plan, the ego stops with its front kStopLineGap before the
+  // junction, stays there while red, and drives through once green.
+  const bool lefthand = GENERATE(true, false);
+  CAPTURE(lefthand);
+  const RoadModel road = LJunction(lefthand, 1.0, 20.0);
+  Planner planner(road, {"AJ", "JB"}, PlannerSettings{}, kEgo, kHorizon);
+  const double entry = planner.path().pieces()[1].s_begin;
+  REQUIRE(planner.path().pieces()[1].lane == ":J_0_0");
+  ReferencePose pose{1.0, 0.0, 0.0, 0.0};
+  double v = 8.0, t = 0.0, s = 0.0, front_at_red = -1.0;
+  int asked = 0;
+  for (int step = 0; step < 1200; ++step, t += kHorizon.Ts) {
+    PlannerInput in = At(pose.x, pose.y, pose.theta, v);
+    in.signal = [&](const std::string& lane) {
+      ++asked;
+      return lane == ":J_0_0" ? (t < 20.0 ? 'r' : 'G') : '\0';
+    };
+    const PlannerOutput out = planner.Plan(in);
+    s = out.s;
+    if (t < 20.0) {
+      REQUIRE(s + kEgo.front() < entry);  // never enters at red
+      front_at_red = s + kEgo.front();
+    }
+    if (out.route_remaining <= 0.0) break;
+    pose = out.stages[1].ref;
+    v = out.speed_command;
+  }
+  CHECK(asked > 0);
+  CHECK(entry - front_at_red == Approx(kStopLineGap).margin(0.3));  // stopped at the line
+  CHECK(s > entry + 20.0);  // and through the junction after the light turned green
+}
+
+TEST_CASE("planner: a light that turns yellow too close to stop for is driven through") {
+  const RoadModel road = LJunction(false, 1.0, 20.0);
+  Planner planner(road, {"AJ", "JB"}, PlannerSettings{}, kEgo, kHorizon);
+  const double entry = planner.path().pieces()[1].s_begin;
+  // 8 m/s needs 10.7 m at 3 m/s²: yellow with the front 12 m before the line is stopped for,
+  // 6 m before it is not.
+  for (const double before : {12.0, 6.0}) {
+    CAPTURE(before);
+    const ReferencePose p = planner.path().At(entry - before - kEgo.front());
+    PlannerInput in = At(p.x, p.y, p.theta, 8.0);
+    in.signal = [](const std::string& lane) { return lane == ":J_0_0" ? 'y' : '\0'; };
+    Planner fresh(road, {"AJ", "JB"}, PlannerSettings{}, kEgo, kHorizon);
+    const PlannerOutput out = fresh.Plan(in);
+    const bool stops = out.stages.back().v < 0.05;
+    CHECK(stops == (before > 10.0));
+  }
+}
+
 TEST_CASE("planner: a parked car blocking more than the tube can reach around is waited behind") {
   const bool lefthand = GENERATE(true, false);
   // Near edge of the parked car from the lane centre: 0.2 m → shift 1.165 m fits the lane plus the
