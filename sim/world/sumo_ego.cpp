@@ -6,10 +6,21 @@
 #include <fmt/format.h>
 #include <libsumo/libsumo.h>
 
+#include "files.h"
 #include "lane_chain.h"
 #include "sumo_angles.h"
 
 namespace clearance::sim {
+
+namespace {
+constexpr const char* kEgoBaseType = "ego_base";
+}  // namespace
+
+void WriteEgoType(const std::string& path) {
+  WriteFileAtomic(path, fmt::format("<additional>\n  <vType id=\"{}\" vClass=\"passenger\" timeToTeleport=\"-1\"/>\n"
+                                    "</additional>\n",
+                                    kEgoBaseType));
+}
 
 EgoStart AddEgo(const ScenarioPlacement& placement, const EgoFootprint& footprint) {
   const EgoConfig& e = placement.scenario().ego;
@@ -29,7 +40,7 @@ EgoStart AddEgo(const ScenarioPlacement& placement, const EgoFootprint& footprin
   start.state << p.point.x(), p.point.y(), p.heading, 0.0, 0.0;
   start.speed = e.start_speed;
 
-  libsumo::VehicleType::copy("DEFAULT_VEHTYPE", "ego_type");
+  libsumo::VehicleType::copy(kEgoBaseType, "ego_type");
   libsumo::VehicleType::setLength("ego_type", footprint.length);
   libsumo::VehicleType::setWidth("ego_type", footprint.width);
   libsumo::VehicleType::setVehicleClass("ego_type", "passenger");

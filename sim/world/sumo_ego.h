@@ -14,6 +14,12 @@ namespace clearance::sim {
 
 inline constexpr const char* kEgoId = "ego";
 
+/// An additional file for SUMO defining the ego's base vehicle type: a passenger car that SUMO
+/// never teleports, whatever `--time-to-teleport` says for the traffic (vType attribute
+/// timeToTeleport, SUMO ≥ 1.15): the ego standing at a long red light is the controller's
+/// decision, not a jam. Load it before AddEgo.
+void WriteEgoType(const std::string& path);
+
 struct EgoStart {
   State state = State::Zero();  ///< rear axle, κ = κ_des = 0
   double speed = 0.0;           ///< [m/s]

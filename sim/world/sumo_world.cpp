@@ -136,7 +136,9 @@ SumoWorld::SumoWorld(const Scenario& scenario, unsigned seed, const EgoFootprint
   const ScenarioPlacement placement(m.scenario, m.network);
   const std::string parked = (std::filesystem::path(m.session.dir()) / "parked_cars.add.xml").string();
   WriteParkedCars(placement, parked);
-  std::vector<std::string> extra = {"--additional-files", parked};
+  const std::string ego_type = (std::filesystem::path(m.session.dir()) / "ego_type.add.xml").string();
+  WriteEgoType(ego_type);
+  std::vector<std::string> extra = {"--additional-files", ego_type + "," + parked};
   const TrafficConfig& traffic = scenario.traffic;
   if (!traffic.empty()) {
     for (const std::string& f : traffic.additional_files) extra[1] += "," + f;

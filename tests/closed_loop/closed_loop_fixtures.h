@@ -46,6 +46,7 @@ class ObservedSumoWorld : public World {
   std::vector<ObservedObject> Perceive(const State& ego) const override { return world_.Perceive(ego); }
   std::vector<std::string> EgoCollisions() const override { return world_.EgoCollisions(); }
   bool EgoOnNetwork() const override { return world_.EgoOnNetwork(); }
+  char LinkSignal(const std::string& internal_lane) const override { return world_.LinkSignal(internal_lane); }
 
  protected:
   SumoWorld world_;

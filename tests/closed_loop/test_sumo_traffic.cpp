@@ -1,7 +1,8 @@
 // Traffic from SUMO demand in closed loop (label closed_loop, issue 12): Bologna's Acosta with
 // its own route, vehicle-type, bus and signal files from $SUMO_HOME unchanged, and demand and an
 // ego route generated from seeds on Braunschweig. Checked: road users of those files (ids from
-// them) are perceived around the ego and move, no collision, tube violation ≤ 0.05 m.
+// them) are perceived around the ego and move, no collision, tube violation ≤ 0.05 m. And the
+// ego stops at a traffic light for longer than SUMO's time-to-teleport without being teleported.
 
 #include <algorithm>
 #include <cstdlib>
@@ -113,4 +114,34 @@ TEST_CASE("closed loop: with SUMO traffic the ego departs once its taken start i
   CHECK(m.collisions == 0);
   CHECK(m.max_tube_violation <= 0.05);
   CHECK(r.record.steps.back().speed > 1.0);  // it drives off behind the car
+}
+
+TEST_CASE("closed loop: the ego waits out a long red light, and SUMO does not teleport it", "[closed_loop]") {
+  // City-suite drive acosta_005: the ego reaches light 210 just after its link turned red (a
+  // 160 s cycle, 115 s red for that link) and stops at the line. The city bases let SUMO
+  // teleport vehicles stuck for 60 s; the ego's vehicle type opts out (sumo_ego.h), so the run
+  // goes on instead of ending in "the ego has left the simulation".
+  const std::string cache = (std::filesystem::temp_directory_path() / "clearance-test-cache").string();
+  setenv("CLEARANCE_CACHE_DIR", cache.c_str(), 1);
+  Scenario s = LoadScenarioFile(CLEARANCE_SOURCE_DIR "/scenarios/city_acosta.yaml");
+  s.seed = 679049;  // `clearance suite scenarios/city_suite.yaml --list`: acosta_005
+  s.controller.biasing.enabled = false;
+  REQUIRE(s.traffic.time_to_teleport == 60.0);
+  const ClosedLoopOptions options;
+  RecordingWorld world(s, options.ego);
+  const ClosedLoopResult r = RunClosedLoop(world.scenario(), world, options);
+  const RunMetrics m = ComputeMetrics(r.record);
+  double longest = 0.0, since = -1.0;
+  for (const StepRecord& st : r.record.steps) {
+    if (st.speed < 0.05) {
+      if (since < 0.0) since = st.time;
+      longest = std::max(longest, st.time - since);
+    } else {
+      since = -1.0;
+    }
+  }
+  CAPTURE(longest, r.record.steps.size());
+  CHECK(r.record.steps.size() == 3600);  // the whole 180 s
+  CHECK(longest > s.traffic.time_to_teleport);
+  CHECK(m.collisions == 0);
 }
