@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
 
 #include <catch2/catch.hpp>
 
@@ -69,6 +70,19 @@ void DriveMatchedDynamicBicycle(Scenario* s, double speed) {
   REQUIRE(s->controller.comfort.enabled);
 }
 
+// `s` nominal and with biasing; both without collision and inside the tube (≤ 0.05 m).
+std::pair<Run, Run> RunBothInTube(Scenario s) {
+  s.controller.biasing.enabled = false;
+  std::pair<Run, Run> runs{RunConfigured(s), {}};
+  s.controller.biasing.enabled = true;
+  runs.second = RunConfigured(s);
+  for (const Run* r : {&runs.first, &runs.second}) {
+    CHECK(r->metrics.collisions == 0);
+    CHECK(r->metrics.max_tube_violation <= 0.05);
+  }
+  return runs;
+}
+
 }  // namespace
 
 TEST_CASE("closed loop: two_pedestrians on the dynamic bicycle at 8 and 13.9 m/s", "[closed_loop]") {
@@ -78,13 +92,8 @@ TEST_CASE("closed loop: two_pedestrians on the dynamic bicycle at 8 and 13.9 m/s
   // Unmatched (τ 0.25 s, no feedforward) the loop oscillates at 13.9 m/s and leaves the tube by
   // 0.9 m (README).
   DriveMatchedDynamicBicycle(&s, speed);
-  s.controller.biasing.enabled = false;
-  const Run off = RunConfigured(s);
-  s.controller.biasing.enabled = true;
-  const Run on = RunConfigured(s);
+  const auto [off, on] = RunBothInTube(s);
   for (const Run* r : {&off, &on}) {
-    CHECK(r->metrics.collisions == 0);
-    CHECK(r->metrics.max_tube_violation <= 0.05);
     CHECK(r->metrics.passes.size() >= 2);
     CHECK(r->result.solver_failures <= r->metrics.steps / 20);
   }
@@ -104,14 +113,7 @@ TEST_CASE("closed loop: parked_cars and crossing_pedestrian on the matched dynam
   CAPTURE(name);
   Scenario s = LoadNamed(name);
   DriveMatchedDynamicBicycle(&s, 13.9);
-  s.controller.biasing.enabled = false;
-  const Run off = RunConfigured(s);
-  s.controller.biasing.enabled = true;
-  const Run on = RunConfigured(s);
-  for (const Run* r : {&off, &on}) {
-    CHECK(r->metrics.collisions == 0);
-    CHECK(r->metrics.max_tube_violation <= 0.05);
-  }
+  const auto [off, on] = RunBothInTube(s);
   CAPTURE(off.metrics.min_clearance, on.metrics.min_clearance);
   CHECK(on.metrics.min_clearance >= off.metrics.min_clearance + 0.3);
 }
