@@ -3,7 +3,7 @@
 // planner, object selection) and solving (the receding-horizon MPC step), with biasing off
 // and on. Timing is measured here and reported, never asserted in tests.
 //
-//   closed_loop_bench [--solver NAME] [--scenarios DIR] [--car] [--repeat K] [NAME ...]
+//   closed_loop_bench [--solver NAME] [--scenarios DIR] [--car [--unmatched]] [--repeat K] [NAME ...]
 //
 // --repeat K runs the whole list K times, interleaved (scenario A, B, ..., then again), and
 // prints each column's median over the K runs: on a shared VM single runs vary by ±15 % and
@@ -12,7 +12,11 @@
 // --car runs each scenario on the richer car of issue 10 instead of the MPC's own model: the
 // dynamic single-track plant, longitudinal dynamics and the robustness suite's `noise_low`
 // sensing (docs/scenario_format.md, plant and sensing); the `plant` column is the car's share
-// (it is included in `sumo`, as before plants had their own column).
+// (it is included in `sumo`, as before plants had their own column). --car also matches the
+// controller to that car as docs/scenario_format.md tells users to (`clearance identify`:
+// understeer feedforward, the MPC's lag = the car's rise time at the scenario's target speed);
+// --unmatched leaves the controller as the scenario sets it, which on this car swings the ego
+// out of its tube with biasing and makes the solver work harder.
 
 #include <algorithm>
 #include <array>
@@ -23,6 +27,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "curvature_step.h"
 #include "errors.h"
 #include "metrics.h"
 #include "scenario_yaml.h"
@@ -50,8 +55,11 @@ int main(int argc, char** argv) {
                                     "grid_traffic", "two_pedestrians_righthand"};
   app.add_option("--solver", solver, "MPC backend")->check(CLI::IsMember(SolverNames()))->capture_default_str();
   app.add_option("--scenarios", dir, "Directory of the scenario files")->capture_default_str();
-  bool car = false;
-  app.add_flag("--car", car, "Dynamic bicycle, longitudinal dynamics and sensing noise instead of the MPC's own model");
+  bool car = false, unmatched = false;
+  app.add_flag("--car", car,
+               "Dynamic bicycle, longitudinal dynamics and sensing noise instead of the MPC's own model, the "
+               "controller matched to it");
+  app.add_flag("--unmatched", unmatched, "With --car: leave the controller as the scenario sets it")->needs("--car");
   int repeat = 1;
   app.add_option("--repeat", repeat, "Runs of the whole list, interleaved; the median of each column is printed")
       ->check(CLI::PositiveNumber)
@@ -60,7 +68,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   std::cout << fmt::format("solver: {}; car: {}; wall time [ms] per simulated second{}\n", solver,
-                           car ? "dynamic_bicycle + longitudinal + noise" : "the scenario's",
+                           !car ? "the scenario's"
+                                : fmt::format("dynamic_bicycle + longitudinal + noise, controller {}",
+                                              unmatched ? "unmatched" : "matched"),
                            repeat > 1 ? fmt::format(", median of {} interleaved runs", repeat) : "");
   std::cout << fmt::format("{:<28} {:>7} {:>6} {:>9} {:>7} {:>10} {:>9} {:>9} {:>9} {:>8}\n", "scenario", "biasing",
                            "sim_s", "sumo", "plant", "perc+plan", "solving", "total", "solve_p99", "setup_s");
@@ -83,6 +93,13 @@ int main(int argc, char** argv) {
             s.sensing.speed_noise = 0.05;
             s.sensing.agent_position_noise = 0.05;
             s.sensing.agent_velocity_noise = 0.1;
+            if (!unmatched) {
+              const ControllerMatch m = MatchController(s.plant, s.controller.vehicle.tau, s.planner.target_speed);
+              s.plant.actuator.understeer_gradient = m.understeer_gradient;
+              s.plant.actuator.tau = m.actuator_tau;
+              s.controller.vehicle.tau = m.controller_tau;
+              s.controller.delay_compensation = m.delay_compensation;
+            }
           }
           const ClosedLoopResult r = RunInSumo(s);
           const ClosedLoopTiming& t = r.timing;

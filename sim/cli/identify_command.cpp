@@ -30,18 +30,19 @@ void AddIdentifyCommand(CLI::App& app, Runner* run) {
       using namespace clearance::sim;
       const Scenario s = LoadScenarioFile(opt->scenario);
       const double v = opt->speed > 0.0 ? opt->speed : s.planner.target_speed;
-      // The dead time is the delay compensation's business: measure the response without it.
-      PlantConfig car = s.plant;
-      const double dead_time = car.actuator.steer_delay;
-      car.actuator.steer_delay = 0.0;
+      const PlantConfig& car = s.plant;
       const double tau = s.controller.vehicle.tau;
-      const CurvatureStepResponse r = MeasureCurvatureStep(car, tau, v);
-      const double actuator_tau = car.actuator.tau > 0.0 ? car.actuator.tau : tau;
+      PlantConfig no_dead_time = car;  // the dead time is the delay compensation's business
+      no_dead_time.actuator.steer_delay = 0.0;
+      const CurvatureStepResponse r = MeasureCurvatureStep(no_dead_time, tau, v);
+      const ControllerMatch m = MatchController(car, tau, v);
       std::cout << fmt::format("car of {} ({}) at {:.2f} m/s, a {} 1/m step of the curvature command:\n",
                                opt->scenario, ToString(car.model), v, 0.005);
       std::cout << fmt::format("  gain {:.3f}, mean delay {:.3f} s, 63 % rise time {:.3f} s", r.gain, r.mean_delay,
                                r.rise_63);
-      if (dead_time > 0.0) std::cout << fmt::format(", plus {:.3f} s steering dead time", dead_time);
+      if (m.delay_compensation > 0.0) {
+        std::cout << fmt::format(", plus {:.3f} s steering dead time", m.delay_compensation);
+      }
       std::cout << fmt::format("\n  the MPC's model: gain 1, vehicle.tau {:.3f} s\n", tau);
       if (s.plant.IsDefault()) {
         std::cout << "this is the MPC's own model (no `plant:`): nothing to match\n";
@@ -49,15 +50,16 @@ void AddIdentifyCommand(CLI::App& app, Runner* run) {
       }
       std::cout << "to match the controller to this car:\n";
       if (car.model == PlantModel::kDynamicBicycle) {
-        const double k = UndersteerGradient(car.dynamic_bicycle, car.wheelbase);
         std::cout << fmt::format("  plant.actuator.understeer_gradient: {:.5f}   (now {:g}; the car's understeer gradient)\n",
-                                 k, car.actuator.understeer_gradient);
+                                 m.understeer_gradient, car.actuator.understeer_gradient);
       } else if (std::abs(r.gain - 1.0) > 0.01) {
         std::cout << fmt::format("  the car drives {:.3f} of the command at steady state\n", r.gain);
       }
-      std::cout << fmt::format("  plant.actuator.tau: {:.3f}   (pins the actuator's own lag)\n", actuator_tau);
-      std::cout << fmt::format("  controller.vehicle.tau: {:.2f}   (the 63 % rise time)\n", r.rise_63);
-      if (dead_time > 0.0) std::cout << fmt::format("  controller.delay_compensation: {:.3f}\n", dead_time);
+      std::cout << fmt::format("  plant.actuator.tau: {:.3f}   (pins the actuator's own lag)\n", m.actuator_tau);
+      std::cout << fmt::format("  controller.vehicle.tau: {:.2f}   (the 63 % rise time)\n", m.controller_tau);
+      if (m.delay_compensation > 0.0) {
+        std::cout << fmt::format("  controller.delay_compensation: {:.3f}\n", m.delay_compensation);
+      }
       return 0;
     };
   });

@@ -14,9 +14,11 @@ PathExtent FootprintExtent(const RoutePath& path, const OrientedBox& b, double s
   if (std::abs(path.Lateral(c, sc)) > 15.0 + reach) return out;  // far off the path
   out.s_lo = out.e_lo = std::numeric_limits<double>::infinity();
   out.s_hi = out.e_hi = -std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector2d& q : BoxCorners(b)) {
-    const double s = path.Project(q, sc - reach, sc + reach);
-    const double e = path.Lateral(q, s);
+  const std::array<Point, 4> corners = BoxCorners(b);
+  const std::array<double, 4> corner_s = path.Project(corners, sc - reach, sc + reach);
+  for (int i = 0; i < 4; ++i) {
+    const double s = corner_s[i];
+    const double e = path.Lateral(corners[i], s);
     out.s_lo = std::min(out.s_lo, s);
     out.s_hi = std::max(out.s_hi, s);
     out.e_lo = std::min(out.e_lo, e);

@@ -1,6 +1,7 @@
 #include "route_path.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -211,6 +212,7 @@ void RoutePath::Smooth(const Polyline& rs, const RoutePathSettings& settings) {
     samples_[i].position = ps[i];
     samples_[i].s = s_acc;
   }
+  mean_spacing_ = n > 0 ? s_acc / n : 0.0;
   for (int i = 0; i <= n; ++i) {
     const int a = std::max(0, i - 1), b = std::min(n, i + 1);
     const Point d = ps[b] - ps[a];
@@ -366,10 +368,29 @@ void RoutePath::AnnotateJunctionDistances() {
   for (int i = 0; i <= n; ++i) samples_[i].junction_distance = std::min({behind[i], ahead[i], kFar});
 }
 
+// The first sample with arc length > s (std::upper_bound's answer): a few steps from the sample
+// the mean spacing predicts on the near-uniform samples, else the binary search.
+int RoutePath::UpperIndex(double s) const {
+  const int n = static_cast<int>(samples_.size());
+  if (std::abs(s) < 1e12 && mean_spacing_ > 0.0) {  // not NaN or huge
+    int g = static_cast<int>(std::clamp(std::floor(s / mean_spacing_) + 1.0, 0.0, static_cast<double>(n)));
+    for (int step = 0; step < 8; ++step) {
+      if (g < n && samples_[g].s <= s) {
+        ++g;
+      } else if (g > 0 && samples_[g - 1].s > s) {
+        --g;
+      } else {
+        return g;
+      }
+    }
+  }
+  return static_cast<int>(std::upper_bound(samples_.begin(), samples_.end(), s,
+                                           [](double v, const PathSample& q) { return v < q.s; }) -
+                          samples_.begin());
+}
+
 int RoutePath::SampleIndex(double s) const {
-  const auto it = std::upper_bound(samples_.begin(), samples_.end(), s,
-                                   [](double v, const PathSample& p) { return v < p.s; });
-  int i = static_cast<int>(it - samples_.begin()) - 1;
+  int i = UpperIndex(s) - 1;
   i = std::clamp(i, 0, static_cast<int>(samples_.size()) - 1);
   if (i + 1 < static_cast<int>(samples_.size()) && (samples_[i + 1].s - s) < (s - samples_[i].s)) ++i;
   return i;
@@ -379,9 +400,7 @@ const PathSample& RoutePath::SampleAt(double s) const { return samples_[SampleIn
 
 ReferencePose RoutePath::At(double s) const {
   s = std::clamp(s, 0.0, total_length());
-  const auto it = std::upper_bound(samples_.begin(), samples_.end(), s,
-                                   [](double v, const PathSample& p) { return v < p.s; });
-  const int i = std::clamp(static_cast<int>(it - samples_.begin()) - 1, 0, static_cast<int>(samples_.size()) - 2);
+  const int i = std::clamp(UpperIndex(s) - 1, 0, static_cast<int>(samples_.size()) - 2);
   const PathSample& a = samples_[i];
   const PathSample& b = samples_[i + 1];
   const double len = b.s - a.s;
@@ -399,22 +418,37 @@ double RoutePath::Along(double s, const Point& v) const {
   return v.x() * std::cos(th) + v.y() * std::sin(th);
 }
 
-double RoutePath::Project(const Point& p, double s_lo, double s_hi) const {
+// For each point, the nearest point of the window's segments (the first of equally near ones),
+// all points in one pass over the segments.
+template <size_t n>
+std::array<double, n> RoutePath::ProjectAll(const std::array<Point, n>& p, double s_lo, double s_hi) const {
   const int last = static_cast<int>(samples_.size()) - 1;
   const int i0 = std::clamp(SampleIndex(s_lo) - 1, 0, last - 1);
   const int i1 = std::clamp(SampleIndex(s_hi) + 1, i0 + 1, last);
-  double best_d = std::numeric_limits<double>::infinity(), best_s = samples_[i0].s;
+  std::array<double, n> best_d, best_s;
+  best_d.fill(std::numeric_limits<double>::infinity());
+  best_s.fill(samples_[i0].s);
   for (int i = i0; i < i1; ++i) {
     const Point a = samples_[i].position, d = samples_[i + 1].position - a;
     const double len2 = d.squaredNorm();
-    const double t = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-    const double dist = (p - (a + t * d)).squaredNorm();
-    if (dist < best_d) {
-      best_d = dist;
-      best_s = samples_[i].s + t * (samples_[i + 1].s - samples_[i].s);
+    for (size_t j = 0; j < n; ++j) {
+      const double t = len2 > 0.0 ? std::clamp((p[j] - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+      const double dist = (p[j] - (a + t * d)).squaredNorm();
+      if (dist < best_d[j]) {
+        best_d[j] = dist;
+        best_s[j] = samples_[i].s + t * (samples_[i + 1].s - samples_[i].s);
+      }
     }
   }
   return best_s;
+}
+
+double RoutePath::Project(const Point& p, double s_lo, double s_hi) const {
+  return ProjectAll<1>({p}, s_lo, s_hi)[0];
+}
+
+std::array<double, 4> RoutePath::Project(const std::array<Point, 4>& p, double s_lo, double s_hi) const {
+  return ProjectAll<4>(p, s_lo, s_hi);
 }
 
 double RoutePath::Lateral(const Point& p, double s) const {

@@ -15,6 +15,7 @@
 // κ = dθ/ds averaged over the same window and clipped to ±max_curvature. On a circle of
 // radius R a window L moves the path inward by ≈ L²/(24 R) (1.7 cm for L = 4 m, R = 20 m).
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -114,6 +115,8 @@ class RoutePath {
   double Project(const Point& p, double s_lo, double s_hi) const;
   /// Over the whole path.
   double Project(const Point& p) const { return Project(p, 0.0, total_length()); }
+  /// The same for four points (a footprint's corners) over one window, in one pass.
+  std::array<double, 4> Project(const std::array<Point, 4>& p, double s_lo, double s_hi) const;
   /// Signed lateral offset of p from the path point at s (+ left).
   double Lateral(const Point& p, double s) const;
 
@@ -129,12 +132,16 @@ class RoutePath {
   void SetLengths(const Raw& raw);
   void AnnotateRoad(const RoadModel& road, const Polyline& resampled, double probe);
   void AnnotateJunctionDistances();
+  int UpperIndex(double s) const;
+  template <size_t n>
+  std::array<double, n> ProjectAll(const std::array<Point, n>& p, double s_lo, double s_hi) const;
 
   std::vector<RoutePiece> pieces_;
   std::vector<PathSample> samples_;
   std::vector<PathLaneChange> lane_changes_;
   double length_ = 0.0;
   double spacing_ = 0.5;
+  double mean_spacing_ = 0.0;  // total arc length / segments: UpperIndex's first guess
 };
 
 }  // namespace clearance::sim

@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "dynamic_bicycle.h"
+
 namespace clearance::sim {
 
 CurvatureStepResponse MeasureCurvatureStep(const PlantConfig& config, double controller_tau, double v, double kappa,
@@ -32,6 +34,21 @@ CurvatureStepResponse MeasureCurvatureStep(const PlantConfig& config, double con
     }
   }
   return r;
+}
+
+ControllerMatch MatchController(const PlantConfig& config, double controller_tau, double v) {
+  ControllerMatch m;
+  m.understeer_gradient = config.model == PlantModel::kDynamicBicycle
+                              ? UndersteerGradient(config.dynamic_bicycle, config.wheelbase)
+                              : config.actuator.understeer_gradient;
+  m.actuator_tau = config.actuator.tau > 0.0 ? config.actuator.tau : controller_tau;
+  m.delay_compensation = config.actuator.steer_delay;
+  PlantConfig matched = config;  // the car the matched controller drives, without the dead time
+  matched.actuator.understeer_gradient = m.understeer_gradient;
+  matched.actuator.tau = m.actuator_tau;
+  matched.actuator.steer_delay = 0.0;
+  m.controller_tau = MeasureCurvatureStep(matched, controller_tau, v).rise_63;
+  return m;
 }
 
 }  // namespace clearance::sim

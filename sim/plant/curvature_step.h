@@ -26,4 +26,18 @@ struct CurvatureStepResponse {
 CurvatureStepResponse MeasureCurvatureStep(const PlantConfig& config, double controller_tau, double v,
                                            double kappa = 0.005, double duration = 6.0);
 
+/// The settings that match the controller to the car of `config` at speed v
+/// (docs/scenario_format.md, "Matching the controller to the car"): the steering's understeer
+/// feedforward (the dynamic bicycle's gradient; the configured one for the kinematic car), the
+/// actuator's own lag pinned (it defaults to the MPC's), the MPC's lag set to the 63 % rise
+/// time of the car so set up, without its dead time, and the dead time as the delay
+/// compensation.
+struct ControllerMatch {
+  double understeer_gradient = 0.0;  ///< plant.actuator.understeer_gradient [rad/(m/s²)]
+  double actuator_tau = 0.0;         ///< plant.actuator.tau [s]
+  double controller_tau = 0.0;       ///< controller.vehicle.tau [s]
+  double delay_compensation = 0.0;   ///< controller.delay_compensation [s]
+};
+ControllerMatch MatchController(const PlantConfig& config, double controller_tau, double v);
+
 }  // namespace clearance::sim

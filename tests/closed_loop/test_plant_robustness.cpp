@@ -64,9 +64,10 @@ void DriveMatchedDynamicBicycle(Scenario* s, double speed) {
   s->ego.start_speed = speed;
   s->planner.target_speed = speed;
   s->plant.model = PlantModel::kDynamicBicycle;
-  s->plant.actuator.tau = s->controller.vehicle.tau;
-  s->plant.actuator.understeer_gradient = UndersteerGradient(s->plant.dynamic_bicycle, s->plant.wheelbase);
-  s->controller.vehicle.tau = MeasureCurvatureStep(s->plant, s->controller.vehicle.tau, speed).rise_63;
+  const ControllerMatch m = MatchController(s->plant, s->controller.vehicle.tau, speed);
+  s->plant.actuator.tau = m.actuator_tau;
+  s->plant.actuator.understeer_gradient = m.understeer_gradient;
+  s->controller.vehicle.tau = m.controller_tau;
   REQUIRE(s->controller.comfort.enabled);
 }
 

@@ -114,3 +114,31 @@ TEST_CASE("curvature step response: the first-order lag's τ, and the dynamic ca
     }
   }
 }
+
+TEST_CASE("matching the controller to the car: feedforward, the actuator's lag pinned, the rise time without dead time") {
+  // A first-order actuator slower than the MPC believes: its τ becomes the MPC's.
+  PlantConfig slow;
+  slow.actuator.tau = 0.4;
+  const ControllerMatch lag = MatchController(slow, kTau, 8.0);
+  CHECK(lag.understeer_gradient == 0.0);
+  CHECK(lag.actuator_tau == 0.4);
+  CHECK(lag.controller_tau == Approx(0.4).margin(0.002));
+  CHECK(lag.delay_compensation == 0.0);
+
+  // The dynamic car with 0.1 s of dead time and the actuator's lag left to default (the MPC's).
+  PlantConfig car;
+  car.model = PlantModel::kDynamicBicycle;
+  car.actuator.steer_delay = 0.1;
+  const ControllerMatch m = MatchController(car, kTau, 8.0);
+  CHECK(m.understeer_gradient == UndersteerGradient(car.dynamic_bicycle, car.wheelbase));
+  CHECK(m.actuator_tau == kTau);  // pinned: changing the MPC's τ must not change the car
+  CHECK(m.delay_compensation == 0.1);
+  PlantConfig matched = car;
+  matched.actuator = ActuatorConfig{};
+  matched.actuator.tau = kTau;
+  matched.actuator.understeer_gradient = m.understeer_gradient;
+  const CurvatureStepResponse r = MeasureCurvatureStep(matched, kTau, 8.0);
+  CHECK(r.gain == Approx(1.0).epsilon(0.005));
+  CHECK(m.controller_tau == r.rise_63);
+  CHECK(m.controller_tau == Approx(0.35).margin(0.01));  // docs/scenario_format.md's table
+}
