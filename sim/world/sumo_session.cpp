@@ -67,6 +67,9 @@ SumoSession::~SumoSession() {
   Close();
   const std::string left = EndCapture();
   if (!left.empty()) std::cerr << "SUMO: " << left << '\n';
+  for (const int fd : {capture_fd_, stderr_copy_}) {
+    if (fd >= 0) close(fd);
+  }
   std::error_code ec;
   fs::remove_all(dir_, ec);
 }
@@ -125,32 +128,37 @@ void SumoSession::Start(const std::vector<std::string>& options, const std::stri
   if (!said.empty()) std::cerr << "SUMO: " << said << '\n';
 }
 
+// The capture file and a copy of the real standard error stay open for the session, so that a
+// capture around every SUMO step costs two dup2 calls and a seek when SUMO says nothing.
 void SumoSession::BeginCapture() {
-  if (saved_stderr_ >= 0) return;
+  if (capturing_) return;
+  if (capture_fd_ < 0) {
+    const std::string path = (fs::path(dir_) / kCaptureFile).string();
+    capture_fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+    if (capture_fd_ < 0) return;  // no capture: SUMO prints as it would anyway
+  }
+  if (stderr_copy_ < 0) {
+    stderr_copy_ = fcntl(STDERR_FILENO, F_DUPFD_CLOEXEC, 0);
+    if (stderr_copy_ < 0) return;
+  }
   std::cerr.flush();
   std::fflush(stderr);
-  const std::string path = (fs::path(dir_) / kCaptureFile).string();
-  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
-  if (fd < 0) return;  // no capture: SUMO prints as it would anyway
-  saved_stderr_ = dup(STDERR_FILENO);
-  if (saved_stderr_ < 0 || dup2(fd, STDERR_FILENO) < 0) {
-    if (saved_stderr_ >= 0) close(saved_stderr_);
-    saved_stderr_ = -1;
-  }
-  close(fd);
+  capturing_ = dup2(capture_fd_, STDERR_FILENO) >= 0;
 }
 
 std::string SumoSession::EndCapture() {
-  if (saved_stderr_ < 0) return "";
+  if (!capturing_) return "";
   std::cerr.flush();
   std::fflush(stderr);
-  dup2(saved_stderr_, STDERR_FILENO);
-  close(saved_stderr_);
-  saved_stderr_ = -1;
-  std::ifstream in(fs::path(dir_) / kCaptureFile, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return JoinLines(text.str());
+  dup2(stderr_copy_, STDERR_FILENO);
+  capturing_ = false;
+  const off_t size = lseek(capture_fd_, 0, SEEK_CUR);  // the writes through fd 2 moved it
+  if (size <= 0) return "";
+  std::string text(static_cast<size_t>(size), '\0');
+  const ssize_t got = pread(capture_fd_, text.data(), text.size(), 0);
+  text.resize(got > 0 ? static_cast<size_t>(got) : 0);
+  lseek(capture_fd_, 0, SEEK_SET);  // the next capture writes, and reads, from the start again
+  return JoinLines(text);
 }
 
 void SumoSession::Close() {

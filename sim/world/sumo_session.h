@@ -52,7 +52,9 @@ class SumoSession {
  private:
   std::string dir_;
   bool running_ = false;
-  int saved_stderr_ = -1;  // the process's standard error while capturing
+  int capture_fd_ = -1;    // the capture file (kept open)
+  int stderr_copy_ = -1;   // the process's standard error (kept open)
+  bool capturing_ = false;
 };
 
 /// True once a session with sumo-gui in this process has been "closed". libsumo 1.15 cannot
