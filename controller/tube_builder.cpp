@@ -49,33 +49,34 @@ std::vector<TubeBounds> BuildTube(const std::vector<ReferencePose>& refs, const 
   const double hw = 0.5 * ego.width;
   const double m = settings.object_margin;
   std::vector<TubeBounds> out(refs.size());
+  std::vector<BoxExtent> extents(objects.size());
   for (size_t k = 0; k < refs.size(); ++k) {
     const StageRoad& r = roads[k];
-    const std::string where = fmt::format("tube roads[{}]", k);
+    auto where = [k] { return fmt::format("tube roads[{}]", k); };  // formatted for errors only
     for (const auto& [name, v] : {std::pair<const char*, double>{"left_edge", r.left_edge},
                                   {"right_edge", r.right_edge}, {"left_reach", r.left_reach},
                                   {"right_reach", r.right_reach}, {"left_strip", r.left_strip},
                                   {"right_strip", r.right_strip}, {"junction_weight", r.junction_weight}}) {
-      RequireFinite(v, where + "." + name);
+      if (!std::isfinite(v)) RequireFinite(v, where() + "." + name);
     }
     if (r.right_edge > r.left_edge) {
-      throw InputError(fmt::format("{}: right_edge {} is left of left_edge {}", where, r.right_edge, r.left_edge));
+      throw InputError(fmt::format("{}: right_edge {} is left of left_edge {}", where(), r.right_edge, r.left_edge));
     }
     if (r.left_reach < r.left_edge || r.right_reach > r.right_edge) {
       throw InputError(fmt::format("{}: reach edges must lie beyond the edges (left_reach {} < left_edge {} or "
                                    "right_reach {} > right_edge {})",
-                                   where, r.left_reach, r.left_edge, r.right_reach, r.right_edge));
+                                   where(), r.left_reach, r.left_edge, r.right_reach, r.right_edge));
     }
     if (r.junction_weight < 0.0 || r.junction_weight > 1.0) {
-      FailField(where + ".junction_weight", "must be in [0, 1]", r.junction_weight);
+      FailField(where() + ".junction_weight", "must be in [0, 1]", r.junction_weight);
     }
+    for (size_t i = 0; i < objects.size(); ++i) extents[i] = ExtentIn(objects[i].footprints[k], refs[k]);
 
     // Which reach strips are free of objects near the ego at this stage.
     const double lon_lo = -ego.rear_overhang - settings.reach_free_distance;
     const double lon_hi = ego.front() + settings.reach_free_distance;
     bool left_free = true, right_free = true;
-    for (const PredictedObject& o : objects) {
-      const BoxExtent e = ExtentIn(o.footprints[k], refs[k]);
+    for (const BoxExtent& e : extents) {
       if (e.lon_max < lon_lo || e.lon_min > lon_hi) continue;
       if (r.left_strip > r.left_edge && LateralOverlap(e, r.left_edge, r.left_strip)) left_free = false;
       if (r.right_strip < r.right_edge && LateralOverlap(e, r.right_strip, r.right_edge)) right_free = false;
@@ -101,8 +102,7 @@ std::vector<TubeBounds> BuildTube(const std::vector<ReferencePose>& refs, const 
     const double map_min = e_min, map_max = e_max;
 
     // 3. objects.
-    for (const PredictedObject& o : objects) {
-      const BoxExtent e = ExtentIn(o.footprints[k], refs[k]);
+    for (const BoxExtent& e : extents) {
       if (e.lon_max < -ego.rear_overhang - m || e.lon_min > ego.front() + m) continue;
       if (0.5 * (e.lat_min + e.lat_max) >= 0.0) {
         e_max = std::min(e_max, e.lat_min - m - hw);
