@@ -213,6 +213,14 @@ void RoutePath::Smooth(const Polyline& rs, const RoutePathSettings& settings) {
     samples_[i].s = s_acc;
   }
   mean_spacing_ = n > 0 ? s_acc / n : 0.0;
+  blocks_.clear();
+  for (int first = 0; first < n; first += kBlock) {  // segments first .. first + kBlock - 1
+    const int end = std::min(n, first + kBlock);
+    Block b{0.5 * (ps[first] + ps[end]), 0.0};
+    for (int i = first; i <= end; ++i) b.radius = std::max(b.radius, (ps[i] - b.centre).norm());
+    b.radius *= 1.0 + 1e-12;
+    blocks_.push_back(b);
+  }
   for (int i = 0; i <= n; ++i) {
     const int a = std::max(0, i - 1), b = std::min(n, i + 1);
     const Point d = ps[b] - ps[a];
@@ -443,8 +451,37 @@ std::array<double, n> RoutePath::ProjectAll(const std::array<Point, n>& p, doubl
   return best_s;
 }
 
+// One point over a long window: the block of segments at the window's middle first, then only
+// the blocks whose bounding circle comes nearer than the best distance so far (with a rounding
+// margin). Every segment as near as the best is visited, and ties go to the first segment, so
+// the answer is ProjectAll's; for a point far from the path most blocks are skipped.
 double RoutePath::Project(const Point& p, double s_lo, double s_hi) const {
-  return ProjectAll<1>({p}, s_lo, s_hi)[0];
+  const int last = static_cast<int>(samples_.size()) - 1;
+  const int i0 = std::clamp(SampleIndex(s_lo) - 1, 0, last - 1);
+  const int i1 = std::clamp(SampleIndex(s_hi) + 1, i0 + 1, last);
+  if (i1 - i0 < 3 * kBlock || !p.allFinite()) return ProjectAll<1>({p}, s_lo, s_hi)[0];
+  double best_d = std::numeric_limits<double>::infinity(), best_s = samples_[i0].s;
+  int best_i = i1;
+  auto visit = [&](int block) {
+    for (int i = std::max(i0, block * kBlock); i < std::min(i1, (block + 1) * kBlock); ++i) {
+      const Point a = samples_[i].position, d = samples_[i + 1].position - a;
+      const double len2 = d.squaredNorm();
+      const double t = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+      const double dist = (p - (a + t * d)).squaredNorm();
+      if (dist < best_d || (dist == best_d && i < best_i)) {
+        best_d = dist;
+        best_i = i;
+        best_s = samples_[i].s + t * (samples_[i + 1].s - samples_[i].s);
+      }
+    }
+  };
+  const int middle = (i0 + i1) / 2 / kBlock;
+  visit(middle);
+  const double margin = 1e-6 * (1.0 + std::abs(p.x()) + std::abs(p.y()));
+  for (int b = i0 / kBlock; b * kBlock < i1; ++b) {
+    if (b != middle && (p - blocks_[b].centre).norm() - blocks_[b].radius <= std::sqrt(best_d) + margin) visit(b);
+  }
+  return best_s;
 }
 
 std::array<double, 4> RoutePath::Project(const std::array<Point, 4>& p, double s_lo, double s_hi) const {

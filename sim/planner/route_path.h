@@ -142,6 +142,13 @@ class RoutePath {
   double length_ = 0.0;
   double spacing_ = 0.5;
   double mean_spacing_ = 0.0;  // total arc length / segments: UpperIndex's first guess
+  // Segments kBlock·b .. kBlock·b + kBlock − 1 lie in the circle blocks_[b]: Project's pruning.
+  static constexpr int kBlock = 8;
+  struct Block {
+    Point centre;
+    double radius;
+  };
+  std::vector<Block> blocks_;
 };
 
 }  // namespace clearance::sim

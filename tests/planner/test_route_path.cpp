@@ -1,6 +1,10 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "errors.h"
 #include "planner_fixtures.h"
@@ -108,6 +112,48 @@ TEST_CASE("route path: projection is the arc length of the nearest point, latera
   CHECK(s == Approx(30.0).margin(1e-9));
   CHECK(path.Lateral(Point(30.0, 1.6 + 0.7), s) == Approx(0.7).margin(1e-9));
   CHECK(path.Project(Point(30.0, 1.6), 40.0, 60.0) == Approx(39.5).margin(0.6));  // stays in its window
+}
+
+TEST_CASE("route path: the pruned and four-point projections are exactly the scan of every segment") {
+  // The reference: every segment of the window in order, the first of equally near ones.
+  const RoadModel road = LJunction(true, 1.0, 20.0);
+  const RoutePath path(road, {"AJ", "JB"}, RoutePathSettings{});
+  const auto& smp = path.samples();
+  auto scan = [&](const Point& p, double s_lo, double s_hi) {
+    const int last = static_cast<int>(smp.size()) - 1;
+    const int i0 = std::clamp(path.SampleIndex(s_lo) - 1, 0, last - 1);
+    const int i1 = std::clamp(path.SampleIndex(s_hi) + 1, i0 + 1, last);
+    double best_d = INFINITY, best_s = smp[i0].s;
+    for (int i = i0; i < i1; ++i) {
+      const Point a = smp[i].position, d = smp[i + 1].position - a;
+      const double len2 = d.squaredNorm();
+      const double t = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+      const double dist = (p - (a + t * d)).squaredNorm();
+      if (dist < best_d) {
+        best_d = dist;
+        best_s = smp[i].s + t * (smp[i + 1].s - smp[i].s);
+      }
+    }
+    return best_s;
+  };
+  // Near and far points, on both sides, and the arc's centre, equally near to every arc segment.
+  std::vector<Point> points = {Point(50.0, 20.0), Point(50.0, 20.0 + 1e-9)};
+  for (double x = -20.0; x <= 120.0; x += 3.7) {
+    for (double y = -60.0; y <= 120.0; y += 4.3) points.emplace_back(x, y);
+  }
+  int pruned_windows = 0;
+  for (const Point& p : points) {
+    for (const auto& [lo, hi] : {std::pair{0.0, path.total_length()}, std::pair{20.0, 90.0}, std::pair{45.0, 60.0},
+                                 std::pair{60.0, 62.0}}) {
+      CAPTURE(p.x(), p.y(), lo, hi);
+      REQUIRE(path.Project(p, lo, hi) == scan(p, lo, hi));
+      pruned_windows += hi - lo > 12.0;
+    }
+    const std::array<Point, 4> four = {p, p + Point(1.0, 0.5), p - Point(2.0, 1.0), p + Point(-0.3, 3.0)};
+    const std::array<double, 4> s4 = path.Project(four, 30.0, 80.0);
+    for (int j = 0; j < 4; ++j) REQUIRE(s4[j] == scan(four[j], 30.0, 80.0));
+  }
+  CHECK(pruned_windows > 1000);  // the long windows go through the pruned search
 }
 
 TEST_CASE("route path: starts in the kerb-most car lane and changes lane for a turn that needs it") {
