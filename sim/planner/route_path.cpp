@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -426,66 +427,63 @@ double RoutePath::Along(double s, const Point& v) const {
   return v.x() * std::cos(th) + v.y() * std::sin(th);
 }
 
-// For each point, the nearest point of the window's segments (the first of equally near ones),
-// all points in one pass over the segments.
-template <size_t n>
-std::array<double, n> RoutePath::ProjectAll(const std::array<Point, n>& p, double s_lo, double s_hi) const {
+// The segments i0 .. i1 − 1 that a search over [s_lo, s_hi] scans.
+std::pair<int, int> RoutePath::SegmentWindow(double s_lo, double s_hi) const {
   const int last = static_cast<int>(samples_.size()) - 1;
   const int i0 = std::clamp(SampleIndex(s_lo) - 1, 0, last - 1);
-  const int i1 = std::clamp(SampleIndex(s_hi) + 1, i0 + 1, last);
-  std::array<double, n> best_d, best_s;
-  best_d.fill(std::numeric_limits<double>::infinity());
-  best_s.fill(samples_[i0].s);
-  for (int i = i0; i < i1; ++i) {
+  return {i0, std::clamp(SampleIndex(s_hi) + 1, i0 + 1, last)};
+}
+
+// For each point, the nearest point of segments first .. end − 1, where it is nearer than
+// (*best)[j], or as near on an earlier segment: a scan in any order of the segments ends with
+// the first of the nearest, as one in order does.
+template <size_t n>
+void RoutePath::NearestOnSegments(const std::array<Point, n>& p, int first, int end,
+                                  std::array<Nearest, n>* best) const {
+  for (int i = first; i < end; ++i) {
     const Point a = samples_[i].position, d = samples_[i + 1].position - a;
     const double len2 = d.squaredNorm();
     for (size_t j = 0; j < n; ++j) {
       const double t = len2 > 0.0 ? std::clamp((p[j] - a).dot(d) / len2, 0.0, 1.0) : 0.0;
       const double dist = (p[j] - (a + t * d)).squaredNorm();
-      if (dist < best_d[j]) {
-        best_d[j] = dist;
-        best_s[j] = samples_[i].s + t * (samples_[i + 1].s - samples_[i].s);
+      Nearest& b = (*best)[j];
+      if (dist < b.distance2 || (dist == b.distance2 && i < b.segment)) {
+        b = {dist, i, samples_[i].s + t * (samples_[i + 1].s - samples_[i].s)};
       }
     }
   }
-  return best_s;
 }
 
-// One point over a long window: the block of segments at the window's middle first, then only
-// the blocks whose bounding circle comes nearer than the best distance so far (with a rounding
-// margin). Every segment as near as the best is visited, and ties go to the first segment, so
-// the answer is ProjectAll's; for a point far from the path most blocks are skipped.
+// Over a long window the block of segments at its middle first, then only the blocks whose
+// bounding circle comes nearer than the best distance so far (with a rounding margin): every
+// segment as near as the best is still visited, so the answer is the full scan's, and for a
+// point far from the path most blocks are skipped.
 double RoutePath::Project(const Point& p, double s_lo, double s_hi) const {
-  const int last = static_cast<int>(samples_.size()) - 1;
-  const int i0 = std::clamp(SampleIndex(s_lo) - 1, 0, last - 1);
-  const int i1 = std::clamp(SampleIndex(s_hi) + 1, i0 + 1, last);
-  if (i1 - i0 < 3 * kBlock || !p.allFinite()) return ProjectAll<1>({p}, s_lo, s_hi)[0];
-  double best_d = std::numeric_limits<double>::infinity(), best_s = samples_[i0].s;
-  int best_i = i1;
+  const auto [i0, i1] = SegmentWindow(s_lo, s_hi);
+  std::array<Nearest, 1> best{Nearest{std::numeric_limits<double>::infinity(), i1, samples_[i0].s}};
+  if (i1 - i0 < 3 * kBlock || !p.allFinite()) {
+    NearestOnSegments<1>({p}, i0, i1, &best);
+    return best[0].s;
+  }
   auto visit = [&](int block) {
-    for (int i = std::max(i0, block * kBlock); i < std::min(i1, (block + 1) * kBlock); ++i) {
-      const Point a = samples_[i].position, d = samples_[i + 1].position - a;
-      const double len2 = d.squaredNorm();
-      const double t = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-      const double dist = (p - (a + t * d)).squaredNorm();
-      if (dist < best_d || (dist == best_d && i < best_i)) {
-        best_d = dist;
-        best_i = i;
-        best_s = samples_[i].s + t * (samples_[i + 1].s - samples_[i].s);
-      }
-    }
+    NearestOnSegments<1>({p}, std::max(i0, block * kBlock), std::min(i1, (block + 1) * kBlock), &best);
   };
   const int middle = (i0 + i1) / 2 / kBlock;
   visit(middle);
   const double margin = 1e-6 * (1.0 + std::abs(p.x()) + std::abs(p.y()));
   for (int b = i0 / kBlock; b * kBlock < i1; ++b) {
-    if (b != middle && (p - blocks_[b].centre).norm() - blocks_[b].radius <= std::sqrt(best_d) + margin) visit(b);
+    if (b == middle) continue;
+    if ((p - blocks_[b].centre).norm() - blocks_[b].radius <= std::sqrt(best[0].distance2) + margin) visit(b);
   }
-  return best_s;
+  return best[0].s;
 }
 
 std::array<double, 4> RoutePath::Project(const std::array<Point, 4>& p, double s_lo, double s_hi) const {
-  return ProjectAll<4>(p, s_lo, s_hi);
+  const auto [i0, i1] = SegmentWindow(s_lo, s_hi);
+  std::array<Nearest, 4> best;
+  best.fill(Nearest{std::numeric_limits<double>::infinity(), i1, samples_[i0].s});
+  NearestOnSegments<4>(p, i0, i1, &best);
+  return {best[0].s, best[1].s, best[2].s, best[3].s};
 }
 
 double RoutePath::Lateral(const Point& p, double s) const {

@@ -17,6 +17,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lane_chain.h"
@@ -133,8 +134,14 @@ class RoutePath {
   void AnnotateRoad(const RoadModel& road, const Polyline& resampled, double probe);
   void AnnotateJunctionDistances();
   int UpperIndex(double s) const;
+  std::pair<int, int> SegmentWindow(double s_lo, double s_hi) const;
+  struct Nearest {
+    double distance2;  // squared distance [m²]
+    int segment;
+    double s;  // arc length of the nearest point [m]
+  };
   template <size_t n>
-  std::array<double, n> ProjectAll(const std::array<Point, n>& p, double s_lo, double s_hi) const;
+  void NearestOnSegments(const std::array<Point, n>& p, int first, int end, std::array<Nearest, n>* best) const;
 
   std::vector<RoutePiece> pieces_;
   std::vector<PathSample> samples_;
