@@ -78,6 +78,7 @@ clearance_test_executable(loop_tests unit LIBS clearance_loop clearance_results 
 
 clearance_test_executable(results_tests unit LIBS clearance_results SOURCES
   results/test_metrics.cpp
+  results/test_collision_events.cpp
   results/test_oscillation.cpp
   results/test_comfort.cpp
   results/test_road_compliance.cpp

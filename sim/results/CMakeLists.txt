@@ -1,6 +1,7 @@
 # What a run measured and the files it leaves: metrics, summary.json, timing.json, CSVs.
 add_library(clearance_results STATIC
   metrics.cpp
+  collision_events.cpp
   comfort.cpp
   road_compliance.cpp
   time_to_collision.cpp

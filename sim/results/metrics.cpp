@@ -99,8 +99,30 @@ RunMetrics ComputeMetrics(const RunRecord& record, const PassSettings& settings)
     sum_iterations += st.iterations;
     if (st.solver_fallback) ++m.solver_failures;
 
-    // Agents: collisions and longitudinal-overlap intervals.
-    for (const std::string& id : st.collisions) collided.insert(id);
+    // Agents: collisions (classified at their first step) and longitudinal-overlap intervals.
+    auto collide = [&](const std::string& id, const AgentSample* a) {
+      if (!collided.insert(id).second) return;
+      CollisionEvent ev;
+      ev.agent = id;
+      ev.time = st.time;
+      ev.ego_speed = st.speed;
+      if (a != nullptr) {
+        ev.object_class = a->object_class;
+        ev.agent_speed = a->velocity.norm();
+        ev.kind = ClassifyCollision(st.ego, st.speed, record.ego_footprint, *a);
+      }
+      ev.at_fault = AtFault(ev.kind);
+      m.collision_events.push_back(ev);
+    };
+    for (const std::string& id : st.collisions) {
+      const AgentSample* a = nullptr;
+      for (const std::vector<AgentSample>* list : {&st.agents, &st.traffic}) {
+        for (const AgentSample& x : *list) {
+          if (a == nullptr && x.id == id) a = &x;
+        }
+      }
+      collide(id, a);
+    }
     const OrientedBox ego = record.ego_footprint.At(st.ego(kX), st.ego(kY), st.ego(kTheta));
     const double c = std::cos(ego.heading), s = std::sin(ego.heading);
     std::set<std::string> seen;
@@ -112,7 +134,7 @@ RunMetrics ComputeMetrics(const RunRecord& record, const PassSettings& settings)
           !(a.box.length >= 0.0) || !(a.box.width >= 0.0)) {
         throw InputError(fmt::format("{}: agent '{}' has a non-finite or negative footprint", where, a.id));
       }
-      if (BoxesIntersect(ego, a.box)) collided.insert(a.id);
+      if (BoxesIntersect(ego, a.box)) collide(a.id, &a);
       const BoxSeparation sep = Separation(ego, a.box);
       if (!sep.longitudinal_overlap) continue;
       auto it = open.find(a.id);
@@ -158,6 +180,11 @@ RunMetrics ComputeMetrics(const RunRecord& record, const PassSettings& settings)
   m.passes = std::move(passes);
   for (const Pass& p : m.passes) m.min_clearance = std::min(m.min_clearance, p.clearance);
   m.collision_agents.assign(collided.begin(), collided.end());
+  std::sort(m.collision_events.begin(), m.collision_events.end(), [](const CollisionEvent& a, const CollisionEvent& b) {
+    return a.time != b.time ? a.time < b.time : a.agent < b.agent;
+  });
+  m.at_fault_collisions = static_cast<int>(
+      std::count_if(m.collision_events.begin(), m.collision_events.end(), [](const CollisionEvent& e) { return e.at_fault; }));
 
   // Comfort over the run and the pass windows; road compliance, time to collision, progress.
   const ComfortSeries comfort(record);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "collision_events.h"
 #include "comfort.h"
 #include "object_geometry.h"
 #include "oscillation.h"
@@ -56,6 +57,10 @@ struct RunMetrics {
   /// footprint intersects the ego's footprint at some step (exact rectangle test).
   int collisions = 0;
   std::vector<std::string> collision_agents;  ///< sorted
+  /// Each of them classified at its first step of contact (collision_events.h), ordered by
+  /// (time, agent); and how many of those were the ego's fault by nuPlan's rule.
+  std::vector<CollisionEvent> collision_events;
+  int at_fault_collisions = 0;
   /// Smallest Pass::clearance; +infinity when there is no pass.
   double min_clearance = std::numeric_limits<double>::infinity();
   std::vector<Pass> passes;  ///< ordered by (time of closest approach, agent id)

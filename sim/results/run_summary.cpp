@@ -116,6 +116,15 @@ ojson RunSummaryToJson(const RunSummary& s) {
   j["progress"] = {{"route_length", pr.route_length}, {"distance", pr.distance},     {"fraction", pr.fraction},
                    {"route_completed", pr.route_completed}, {"ratio", pr.ratio}, {"time_stopped", pr.time_stopped}};
   j["checks"] = ChecksToJson(s.checks);
+  // Issue 12: who ran into whom (collision_events.h); last, so every key above keeps its place.
+  j["at_fault_collisions"] = m.at_fault_collisions;
+  ojson events = ojson::array();
+  for (const CollisionEvent& e : m.collision_events) {
+    events.push_back({{"agent", e.agent}, {"class", ToString(e.object_class)}, {"time", e.time},
+                      {"kind", ToString(e.kind)}, {"at_fault", e.at_fault}, {"ego_speed", e.ego_speed},
+                      {"agent_speed", e.agent_speed}});
+  }
+  j["collision_events"] = events;
   return j;
 }
 
@@ -140,6 +149,28 @@ RunSummary RunSummaryFromJson(const nlohmann::json& j, const std::string& source
   for (size_t i = 0; i < agents.size(); ++i) {
     if (!agents[i].is_string()) r.Fail(fmt::format("collision_agents[{}]", i), "must be a string");
     m.collision_agents.push_back(agents[i].get<std::string>());
+  }
+  // Summaries written before the collisions were classified have neither key.
+  if (r.Has(j, "collision_events")) {
+    m.at_fault_collisions = r.Int(j, "at_fault_collisions", "");
+    const nlohmann::json& events = r.Array(r.Member(j, "collision_events", ""), "collision_events");
+    for (size_t i = 0; i < events.size(); ++i) {
+      const std::string path = fmt::format("collision_events[{}]", i);
+      const nlohmann::json& e = r.Object(events[i], path);
+      CollisionEvent ev;
+      ev.agent = r.String(e, "agent", path);
+      try {
+        ev.object_class = ObjectClassFromString(r.String(e, "class", path));
+        ev.kind = CollisionKindFromName(r.String(e, "kind", path));
+      } catch (const InputError& err) {
+        r.Fail(path, err.what());
+      }
+      ev.time = r.Number(e, "time", path);
+      ev.at_fault = r.Boolean(e, "at_fault", path);
+      ev.ego_speed = r.Number(e, "ego_speed", path);
+      ev.agent_speed = r.Number(e, "agent_speed", path);
+      m.collision_events.push_back(ev);
+    }
   }
   m.min_clearance = r.NumberOrNull(j, "min_clearance", "", INFINITY);
   const nlohmann::json& passes = r.Array(r.Member(j, "passes", ""), "passes");

@@ -237,12 +237,12 @@ std::string ReportHtml(const SuiteReport& r, const ReportHtmlInputs& in) {
   // Safety, comfort, solver.
   s += "<h2 id=\"safety\">Safety and comfort</h2>\n";
   s += "<table class=\"sortable\" id=\"safety-table\">\n" +
-       Header({"variant", "runs", "failed", "collisions", "runs with collision", "max tube violation [m]",
+       Header({"variant", "runs", "failed", "collisions", "runs with collision", "at fault", "max tube violation [m]",
                "max yaw rate [rad/s]", "max lat. accel [m/s²]", "max lat. jerk [m/s³]", "max RMS lat. error [m]"}) +
        "<tbody>\n";
   for (const VariantSummary* v : {&n, &b}) {
     s += "<tr>" + Text(VariantName(v->variant)) + Int(v->runs) + Int(v->failed_runs) + Int(v->collisions) +
-         Int(v->runs_with_collision) + Num(v->max_tube_violation, 3) + Num(v->max_abs_yaw_rate, 3) +
+         Int(v->runs_with_collision) + Int(v->at_fault_collisions) + Num(v->max_tube_violation, 3) + Num(v->max_abs_yaw_rate, 3) +
          Num(v->max_abs_lateral_accel, 3) + Num(v->max_abs_lateral_jerk, 3) + Num(v->max_rms_lateral_error, 3) +
          "</tr>\n";
   }

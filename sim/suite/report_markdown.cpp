@@ -52,6 +52,29 @@ std::string PairedMarkdown(const SuiteReport& r) {
   return s;
 }
 
+// Every collision of every run, classified at its first contact (collision_events.h); nothing
+// when there is none.
+std::string CollisionsMarkdown(const SuiteReport& r) {
+  std::string rows;
+  int count = 0;
+  for (const RunResult& run : r.runs) {
+    if (!run.entry.ok) continue;
+    for (const CollisionEvent& e : run.summary.metrics.collision_events) {
+      ++count;
+      rows += fmt::format("| {} | {} | {} | {} | {:.2f} | {} | {} | {:.2f} | {:.2f} |\n", MarkdownText(run.entry.name),
+                          VariantName(run.entry.variant), MarkdownText(e.agent), ToString(e.object_class), e.time,
+                          ToString(e.kind), e.at_fault ? "yes" : "no", e.ego_speed, e.agent_speed);
+    }
+  }
+  if (count == 0) return "";
+  return fmt::format("\n## Collisions\n\n{} collisions, each at its first contact, classified as nuPlan's at-fault "
+                     "collision metric does (docs/outputs.md, \"Collisions and fault\"): not at fault when the ego "
+                     "stood or the agent came from behind.\n\n| scenario | variant | agent | class | time [s] | kind | "
+                     "at fault | ego speed [m/s] | agent speed [m/s] |\n|---|---|---|---|---:|---|---|---:|---:|\n",
+                     count) +
+         rows;
+}
+
 std::string ComfortMarkdown(const SuiteReport& r) {
   std::string s =
       "\n## Comfort over the whole run and over the pass windows\n\n"
@@ -145,16 +168,17 @@ std::string ReportMarkdown(const SuiteReport& r, bool have_png) {
                    "scenarios: median {} s, mean {} s, max {} s.\n",
                    r.time_lost.scenarios, Cell(r.time_lost.median), Cell(r.time_lost.mean), Cell(r.time_lost.max));
   s += "\n## Safety and comfort\n\n";
-  s += fmt::format("| variant | runs | failed | collisions (runs) | max tube violation [m] | runs > {:g} m | "
+  s += fmt::format("| variant | runs | failed | collisions (runs) | at fault | max tube violation [m] | runs > {:g} m | "
                    "max yaw rate [rad/s] | max lat. accel [m/s²] | max lat. jerk [m/s³] | max RMS lat. error [m] |\n",
                    r.tube_tolerance);
-  s += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  s += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const VariantSummary* v : {&n, &b}) {
-    s += fmt::format("| {} | {} | {} | {} ({}) | {:.3f} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |\n",
+    s += fmt::format("| {} | {} | {} | {} ({}) | {} | {:.3f} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |\n",
                      VariantName(v->variant), v->runs, v->failed_runs, v->collisions, v->runs_with_collision,
-                     v->max_tube_violation, v->runs_with_tube_violation, v->max_abs_yaw_rate, v->max_abs_lateral_accel,
+                     v->at_fault_collisions, v->max_tube_violation, v->runs_with_tube_violation, v->max_abs_yaw_rate, v->max_abs_lateral_accel,
                      v->max_abs_lateral_jerk, v->max_rms_lateral_error);
   }
+  s += CollisionsMarkdown(r);
   s += ComfortMarkdown(r);
   s += ChecksMarkdown(r);
   if (!r.robustness.empty()) {

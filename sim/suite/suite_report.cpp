@@ -76,6 +76,8 @@ SuiteReport BuildSuiteReport(const std::string& suite, std::vector<RunResult> ru
       }
       v.collisions += m.collisions;
       if (m.collisions > 0) ++v.runs_with_collision;
+      v.at_fault_collisions += m.at_fault_collisions;
+      for (const CollisionEvent& e : m.collision_events) ++v.collisions_by_kind[e.kind];
       v.max_tube_violation = std::max(v.max_tube_violation, m.max_tube_violation);
       if (m.max_tube_violation > r.tube_tolerance) ++v.runs_with_tube_violation;
       v.max_abs_yaw_rate = std::max(v.max_abs_yaw_rate, m.max_abs_yaw_rate);
@@ -158,6 +160,7 @@ RunResultEntry MakeRunResultEntry(const std::string& name, Variant variant, cons
   e.passes = static_cast<int>(m.passes.size());
   e.min_clearance = m.min_clearance;
   e.collisions = m.collisions;
+  e.at_fault_collisions = m.at_fault_collisions;
   e.max_tube_violation = m.max_tube_violation;
   e.solver_failures = m.solver_failures;
   e.comfort_run = m.comfort_run;
@@ -184,6 +187,7 @@ ojson RunResultEntryJson(const RunResultEntry& e) {
   o["solver_failures"] = e.solver_failures;
   o["comfort"] = {{"run", ComfortToJson(e.comfort_run)}, {"passes", ComfortToJson(e.comfort_passes)}};
   o["checks"] = ChecksToJson(e.checks);
+  o["at_fault_collisions"] = e.at_fault_collisions;  // issue 12
   return o;
 }
 
@@ -204,6 +208,8 @@ RunResultEntry RunResultEntryFromJson(const JsonReader& r, const nlohmann::json&
   e.passes = r.Int(j, "passes", path);
   e.min_clearance = r.NumberOrNull(j, "min_clearance", path, INFINITY);
   e.collisions = r.Int(j, "collisions", path);
+  // Absent from reports written before the collisions were classified.
+  if (r.Has(j, "at_fault_collisions")) e.at_fault_collisions = r.Int(j, "at_fault_collisions", path);
   e.max_tube_violation = r.Number(j, "max_tube_violation", path);
   e.seed = static_cast<unsigned>(r.Integer(j, "seed", path, 0, UINT_MAX));
   e.solver_failures = r.Int(j, "solver_failures", path);
@@ -267,6 +273,11 @@ ojson SuiteSummaryJson(const SuiteReport& r) {
       checks[c.name] = {{"worst", JsonReal(c.worst)}, {"limit", c.limit}, {"runs_failed", c.runs_failed}};
     }
     o["checks"] = checks;
+    // Issue 12: of the collisions, the ego's fault, and each kind (collision_events.h).
+    o["at_fault_collisions"] = v.at_fault_collisions;
+    ojson kinds = ojson::object();
+    for (const auto& [kind, count] : v.collisions_by_kind) kinds[ToString(kind)] = count;
+    o["collisions_by_kind"] = kinds;
     variants[VariantName(v.variant)] = o;
   }
   j["variants"] = variants;

@@ -50,6 +50,8 @@ struct VariantSummary {
   std::map<ObjectClass, ClearanceStats> by_class;  ///< every class present in kObjectClasses
   int collisions = 0;              ///< sum of distinct colliding agents over runs
   int runs_with_collision = 0;
+  int at_fault_collisions = 0;     ///< of those, the ego's fault (collision_events.h)
+  std::map<CollisionKind, int> collisions_by_kind;
   double max_tube_violation = 0.0;
   int runs_with_tube_violation = 0;  ///< runs with max_tube_violation > tube_tolerance
   double max_abs_yaw_rate = 0.0;
@@ -116,6 +118,7 @@ struct RunResultEntry {
   int passes = 0;
   double min_clearance = 0.0;
   int collisions = 0;
+  int at_fault_collisions = 0;
   double max_tube_violation = 0.0;
   int solver_failures = 0;
   ComfortMaxima comfort_run, comfort_passes;

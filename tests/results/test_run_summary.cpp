@@ -23,6 +23,7 @@ RunSummary Example() {
   m.steps = 600;
   m.collisions = 1;
   m.collision_agents = {"car_1"};
+  m.collision_events = {{"car_1", ObjectClass::kCar, 3.25, CollisionKind::kRear, false, 1.5, 4.0}};
   m.min_clearance = 0.25;
   Pass p;
   p.agent = "ped_0";
@@ -79,6 +80,11 @@ TEST_CASE("run summary: written and read back to the same values and the same by
   CHECK(back.seed == 4294967295u);
   CHECK(back.solver == "sqp");
   CHECK(back.metrics.collision_agents == std::vector<std::string>{"car_1"});
+  REQUIRE(back.metrics.collision_events.size() == 1);
+  CHECK(back.metrics.collision_events[0].kind == CollisionKind::kRear);
+  CHECK_FALSE(back.metrics.collision_events[0].at_fault);
+  CHECK(back.metrics.collision_events[0].agent_speed == 4.0);
+  CHECK(back.metrics.at_fault_collisions == 0);
   REQUIRE(back.metrics.passes.size() == 1);
   CHECK(back.metrics.passes[0].object_class == ObjectClass::kPedestrian);
   CHECK(back.metrics.passes[0].clearance == 1.5);
@@ -128,6 +134,22 @@ TEST_CASE("run summary: a malformed file is an input error naming the file and t
   bad["seed"] = -1;
   CHECK_THAT(ErrorOf(bad), Catch::Contains("seed: must be in [0, 4294967295]"));
   CHECK_THAT(ErrorOf(nlohmann::json::array()), Catch::Contains("must be an object"));
+}
+
+TEST_CASE("run summary: classified collisions, absent in older files, an unknown kind named") {
+  nlohmann::json j = nlohmann::json::parse(DumpJson(RunSummaryToJson(Example())));
+  CHECK(j["collision_events"][0]["kind"] == "rear");
+  CHECK(j["at_fault_collisions"] == 0);
+  nlohmann::json old = j;
+  old.erase("collision_events");
+  old.erase("at_fault_collisions");
+  const RunSummary o = RunSummaryFromJson(old, "old/summary.json");
+  CHECK(o.metrics.collisions == 1);
+  CHECK(o.metrics.collision_events.empty());
+  j["collision_events"][0]["kind"] = "sideways";
+  const std::string error = ErrorOf(j);
+  CHECK_THAT(error, Catch::Contains("dir/summary.json") && Catch::Contains("collision_events[0]") &&
+                        Catch::Contains("sideways"));
 }
 
 TEST_CASE("run summary: distance, duration and final speed, absent in older files") {

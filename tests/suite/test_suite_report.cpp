@@ -173,6 +173,34 @@ TEST_CASE("a suite directory is rebuilt into CSVs, summary, histogram and report
   }
 }
 
+TEST_CASE("collisions: the at-fault count and each kind per variant, every collision listed in the report") {
+  const fs::path d = Scratch("collisions");
+  WriteShard(d, 0, 1, 2.0);
+  CHECK(Read(d / "report.md").find("## Collisions") == std::string::npos);  // none, no section
+  const fs::path run = d / "runs/cars/biasing/summary.json";
+  RunSummary s = RunSummaryFromJson(nlohmann::json::parse(Read(run)), run.string());
+  s.metrics.collision_events = {{"car_7", ObjectClass::kCar, 3.5, CollisionKind::kEgoStopped, false, 0.0, 4.25},
+                                {"ped_2", ObjectClass::kPedestrian, 5.0, CollisionKind::kFront, true, 2.5, 1.25}};
+  s.metrics.collisions = 2;
+  s.metrics.collision_agents = {"car_7", "ped_2"};
+  s.metrics.at_fault_collisions = 1;
+  WriteFileAtomic(run.string(), DumpJson(RunSummaryToJson(s)));
+  std::string png_error;
+  RebuildReport({d.string()}, d.string(), &png_error);
+  const auto j = nlohmann::json::parse(Read(d / "summary.json"));
+  CHECK(j["variants"]["biasing"]["collisions"] == 2);
+  CHECK(j["variants"]["biasing"]["at_fault_collisions"] == 1);
+  CHECK(j["variants"]["biasing"]["collisions_by_kind"]["ego_stopped"] == 1);
+  CHECK(j["variants"]["biasing"]["collisions_by_kind"]["front"] == 1);
+  CHECK(j["variants"]["nominal"]["at_fault_collisions"] == 0);
+  CHECK(j["variants"]["nominal"]["collisions_by_kind"].empty());
+  const std::string md = Read(d / "report.md");
+  CHECK(md.find("| biasing | 3 | 0 | 2 (1) | 1 |") != std::string::npos);
+  CHECK(md.find("2 collisions, each at its first contact") != std::string::npos);
+  CHECK(md.find("| cars | biasing | car_7 | car | 3.50 | ego_stopped | no | 0.00 | 4.25 |") != std::string::npos);
+  CHECK(md.find("| cars | biasing | ped_2 | pedestrian | 5.00 | front | yes | 2.50 | 1.25 |") != std::string::npos);
+}
+
 TEST_CASE("shards in separate directories merge byte-identically to the single run") {
   const fs::path single = Scratch("merge_single"), a = Scratch("merge_a"), b = Scratch("merge_b"),
                  out = Scratch("merge_out");
