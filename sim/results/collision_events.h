@@ -48,6 +48,9 @@ struct CollisionEvent {
   bool at_fault = true;
   double ego_speed = 0.0;    ///< [m/s]
   double agent_speed = 0.0;  ///< [m/s] (0 when unplaced)
+  /// Whether the footprints intersect at some step of the run: false for a SUMO report alone
+  /// (SUMO's junction check can report vehicles whose footprints stay apart).
+  bool footprints_touch = false;
 };
 
 /// The kind of a contact between the ego (rear-axle pose `ego` of footprint `footprint`, speed

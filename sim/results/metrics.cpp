@@ -52,7 +52,7 @@ RunMetrics ComputeMetrics(const RunRecord& record, const PassSettings& settings)
   }
   RunMetrics m;
   m.steps = static_cast<int>(record.steps.size());
-  std::set<std::string> collided;
+  std::set<std::string> collided, touched;
   std::map<std::string, OpenInterval> open;
   std::vector<Pass> passes;
   auto close = [&](const OpenInterval& iv) {
@@ -134,7 +134,10 @@ RunMetrics ComputeMetrics(const RunRecord& record, const PassSettings& settings)
           !(a.box.length >= 0.0) || !(a.box.width >= 0.0)) {
         throw InputError(fmt::format("{}: agent '{}' has a non-finite or negative footprint", where, a.id));
       }
-      if (BoxesIntersect(ego, a.box)) collide(a.id, &a);
+      if (BoxesIntersect(ego, a.box)) {
+        collide(a.id, &a);
+        touched.insert(a.id);
+      }
       const BoxSeparation sep = Separation(ego, a.box);
       if (!sep.longitudinal_overlap) continue;
       auto it = open.find(a.id);
@@ -180,6 +183,7 @@ RunMetrics ComputeMetrics(const RunRecord& record, const PassSettings& settings)
   m.passes = std::move(passes);
   for (const Pass& p : m.passes) m.min_clearance = std::min(m.min_clearance, p.clearance);
   m.collision_agents.assign(collided.begin(), collided.end());
+  for (CollisionEvent& e : m.collision_events) e.footprints_touch = touched.count(e.agent) > 0;
   std::sort(m.collision_events.begin(), m.collision_events.end(), [](const CollisionEvent& a, const CollisionEvent& b) {
     return a.time != b.time ? a.time < b.time : a.agent < b.agent;
   });

@@ -122,7 +122,7 @@ ojson RunSummaryToJson(const RunSummary& s) {
   for (const CollisionEvent& e : m.collision_events) {
     events.push_back({{"agent", e.agent}, {"class", ToString(e.object_class)}, {"time", e.time},
                       {"kind", ToString(e.kind)}, {"at_fault", e.at_fault}, {"ego_speed", e.ego_speed},
-                      {"agent_speed", e.agent_speed}});
+                      {"agent_speed", e.agent_speed}, {"footprints_touch", e.footprints_touch}});
   }
   j["collision_events"] = events;
   return j;
@@ -169,6 +169,7 @@ RunSummary RunSummaryFromJson(const nlohmann::json& j, const std::string& source
       ev.at_fault = r.Boolean(e, "at_fault", path);
       ev.ego_speed = r.Number(e, "ego_speed", path);
       ev.agent_speed = r.Number(e, "agent_speed", path);
+      ev.footprints_touch = r.Boolean(e, "footprints_touch", path);
       m.collision_events.push_back(ev);
     }
   }

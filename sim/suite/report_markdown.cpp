@@ -61,16 +61,17 @@ std::string CollisionsMarkdown(const SuiteReport& r) {
     if (!run.entry.ok) continue;
     for (const CollisionEvent& e : run.summary.metrics.collision_events) {
       ++count;
-      rows += fmt::format("| {} | {} | {} | {} | {:.2f} | {} | {} | {:.2f} | {:.2f} |\n", MarkdownText(run.entry.name),
-                          VariantName(run.entry.variant), MarkdownText(e.agent), ToString(e.object_class), e.time,
-                          ToString(e.kind), e.at_fault ? "yes" : "no", e.ego_speed, e.agent_speed);
+      rows += fmt::format("| {} | {} | {} | {} | {:.2f} | {} | {} | {:.2f} | {:.2f} | {} |\n",
+                          MarkdownText(run.entry.name), VariantName(run.entry.variant), MarkdownText(e.agent),
+                          ToString(e.object_class), e.time, ToString(e.kind), e.at_fault ? "yes" : "no", e.ego_speed,
+                          e.agent_speed, e.footprints_touch ? "yes" : "no (SUMO's report)");
     }
   }
   if (count == 0) return "";
   return fmt::format("\n## Collisions\n\n{} collisions, each at its first contact, classified as nuPlan's at-fault "
                      "collision metric does (docs/outputs.md, \"Collisions and fault\"): not at fault when the ego "
                      "stood or the agent came from behind.\n\n| scenario | variant | agent | class | time [s] | kind | "
-                     "at fault | ego speed [m/s] | agent speed [m/s] |\n|---|---|---|---|---:|---|---|---:|---:|\n",
+                     "at fault | ego speed [m/s] | agent speed [m/s] | footprints touch |\n|---|---|---|---|---:|---|---|---:|---:|---|\n",
                      count) +
          rows;
 }

@@ -110,6 +110,7 @@ TEST_CASE("metrics: each collision classified once, at its first contact, and th
   CHECK_FALSE(car.at_fault);
   CHECK(car.time == Approx(0.25));
   CHECK(car.agent_speed == Approx(1.0));
+  CHECK(car.footprints_touch);
   const CollisionEvent& ped = m.collision_events[1];
   CHECK(ped.agent == "ped");
   CHECK(ped.object_class == ObjectClass::kPedestrian);
@@ -120,6 +121,7 @@ TEST_CASE("metrics: each collision classified once, at its first contact, and th
   CHECK(bike.agent == "bike");
   CHECK(bike.object_class == ObjectClass::kCyclist);
   CHECK(bike.kind == CollisionKind::kLateral);
+  CHECK_FALSE(bike.footprints_touch);  // 0.235 m apart: SUMO's report alone
   CHECK(m.at_fault_collisions == 2);
 
   // Reported by SUMO with no footprint anywhere in the record: unplaced, at fault.

@@ -23,7 +23,7 @@ RunSummary Example() {
   m.steps = 600;
   m.collisions = 1;
   m.collision_agents = {"car_1"};
-  m.collision_events = {{"car_1", ObjectClass::kCar, 3.25, CollisionKind::kRear, false, 1.5, 4.0}};
+  m.collision_events = {{"car_1", ObjectClass::kCar, 3.25, CollisionKind::kRear, false, 1.5, 4.0, true}};
   m.min_clearance = 0.25;
   Pass p;
   p.agent = "ped_0";
@@ -84,6 +84,7 @@ TEST_CASE("run summary: written and read back to the same values and the same by
   CHECK(back.metrics.collision_events[0].kind == CollisionKind::kRear);
   CHECK_FALSE(back.metrics.collision_events[0].at_fault);
   CHECK(back.metrics.collision_events[0].agent_speed == 4.0);
+  CHECK(back.metrics.collision_events[0].footprints_touch);
   CHECK(back.metrics.at_fault_collisions == 0);
   REQUIRE(back.metrics.passes.size() == 1);
   CHECK(back.metrics.passes[0].object_class == ObjectClass::kPedestrian);
