@@ -459,7 +459,8 @@ void RoutePath::NearestOnSegments(const std::array<Point, n>& p, int first, int 
 // segment as near as the best is still visited, so the answer is the full scan's, and for a
 // point far from the path most blocks are skipped.
 double RoutePath::Project(const Point& p, double s_lo, double s_hi) const {
-  const auto [i0, i1] = SegmentWindow(s_lo, s_hi);
+  const std::pair<int, int> window = SegmentWindow(s_lo, s_hi);
+  const int i0 = window.first, i1 = window.second;  // not a structured binding: the lambda below uses them
   std::array<Nearest, 1> best{Nearest{std::numeric_limits<double>::infinity(), i1, samples_[i0].s}};
   if (i1 - i0 < 3 * kBlock || !p.allFinite()) {
     NearestOnSegments<1>({p}, i0, i1, &best);
@@ -479,7 +480,8 @@ double RoutePath::Project(const Point& p, double s_lo, double s_hi) const {
 }
 
 std::array<double, 4> RoutePath::Project(const std::array<Point, 4>& p, double s_lo, double s_hi) const {
-  const auto [i0, i1] = SegmentWindow(s_lo, s_hi);
+  const std::pair<int, int> window = SegmentWindow(s_lo, s_hi);
+  const int i0 = window.first, i1 = window.second;
   std::array<Nearest, 4> best;
   best.fill(Nearest{std::numeric_limits<double>::infinity(), i1, samples_[i0].s});
   NearestOnSegments<4>(p, i0, i1, &best);
