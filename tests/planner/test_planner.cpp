@@ -451,6 +451,71 @@ TEST_CASE("planner: closed loop through the L-junction to the route end") {
   CHECK(pose.x == Approx(70.0).margin(0.01));  // on JB's centreline
 }
 
+TEST_CASE("planner: yields to a car crossing the path ahead, follows one driving along it") {
+  const bool lefthand = GENERATE(true, false);
+  CAPTURE(lefthand);
+  const RoadModel road = StraightStreet(lefthand, 200.0);
+  const double k = road.kerb_sign();
+  const PlannerSettings s;
+  // Crossing from the kerb side at 3 m/s: in the ego's lane (its centre within the ego's half
+  // width + its half length of the lane centre) from about 2.4 s to 4.5 s, when the ego,
+  // going on at 8 m/s, would be there (front at the car at 3.2 s).
+  const ObservedObject car = MovingObject("c", ObjectClass::kCar, {40.0, k * 12.0, -k * 1.5707963267948966, 4.5, 1.8},
+                                          Point(0, -k * 3.0));
+  Planner planner(road, {"AB"}, s, kEgo, kHorizon);
+  double x = 10.0, v = 8.0, t = 0.0, min_v = 8.0;
+  for (int step = 0; step < 400; ++step) {
+    const ObservedObject now = Advance(car, t);
+    const PlannerOutput out = planner.Plan(At(x, k * 1.6, 0.0, v, {now}));
+    v = out.speed_command;
+    min_v = std::min(min_v, v);
+    x += v * kHorizon.Ts;
+    t += kHorizon.Ts;
+    const double lat = k * (now.box.y - k * 1.6);
+    if (std::abs(lat) < kHw + 2.25) REQUIRE(x + kEgo.front() < 40.0 - 0.9);  // behind its near side
+  }
+  CHECK(min_v < 4.0);  // it yielded (here the leader rule alone brakes in time too)
+  CHECK(x > 80.0);     // and drove on once the car had crossed
+  // The same car driving ahead along the lane at 5 m/s is followed, not stopped for: it is
+  // not crossing traffic.
+  const ObservedObject along = MovingObject("a", ObjectClass::kCar, {40.0, k * 1.6, 0.0, 4.5, 1.8}, Point(5.0, 0));
+  Planner follower(road, {"AB"}, s, kEgo, kHorizon);
+  x = 10.0, v = 8.0, t = 0.0, min_v = 8.0;
+  for (int step = 0; step < 200; ++step, t += kHorizon.Ts) {
+    const PlannerOutput out = follower.Plan(At(x, k * 1.6, 0.0, v, {Advance(along, t)}));
+    v = out.speed_command;
+    min_v = std::min(min_v, v);
+    x += v * kHorizon.Ts;
+  }
+  CHECK(min_v > 3.0);
+}
+
+TEST_CASE("planner: for crossing traffic inside a junction it waits before the junction, not in it") {
+  // A stream of cars crossing the L-junction's arc at its middle, across the path (the same
+  // car, never advanced): the ego stops with its front kStopLineGap before the junction. As a
+  // leader only, the car was stopped for standstill_gap before it, inside the junction.
+  const bool lefthand = GENERATE(true, false);
+  CAPTURE(lefthand);
+  const RoadModel road = LJunction(lefthand, 1.0, 20.0);
+  Planner planner(road, {"AJ", "JB"}, PlannerSettings{}, kEgo, kHorizon);
+  const double entry = planner.path().pieces()[1].s_begin;
+  const ReferencePose mid = planner.path().At(entry + 0.25 * 3.14159265358979323846 * 20.0);
+  const double across = mid.theta + 0.5 * 3.14159265358979323846;
+  const ObservedObject car = MovingObject("c", ObjectClass::kCar, {mid.x, mid.y, across, 4.5, 1.8},
+                                          Point(5.0 * std::cos(across), 5.0 * std::sin(across)));
+  ReferencePose pose{20.0, 0.0, 0.0, 0.0};
+  double v = 6.0, s = 0.0;
+  for (int step = 0; step < 400; ++step) {
+    const PlannerOutput out = planner.Plan(At(pose.x, pose.y, pose.theta, v, {car}));
+    s = out.s;
+    REQUIRE(s + kEgo.front() < entry);  // never enters
+    pose = out.stages[1].ref;
+    v = out.speed_command;
+  }
+  CHECK(v < 0.05);
+  CHECK(entry - (s + kEgo.front()) == Approx(kStopLineGap).margin(0.3));
+}
+
 TEST_CASE("planner: stops before a junction while its light is red, drives on at green") {
   // The L-junction's entering link (internal lane :J_0_0) is signalised: red until t = 20 s,
   // then green. Following its own plan, the ego stops with its front kStopLineGap before the
