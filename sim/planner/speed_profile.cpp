@@ -5,7 +5,6 @@
 #include <limits>
 
 #include "lateral_reach.h"
-#include "traffic_light.h"
 
 namespace clearance::sim {
 namespace {
@@ -18,10 +17,6 @@ constexpr double kGapLookBehind = 100.0, kGapLookAhead = 50.0;
 // A pedestrian moving along the path at least this fast, in the corridor at every stage, is
 // followed like a leader [m/s].
 constexpr double kWalkingAlong = 0.3;
-// A vehicle moving at least kCrossingSpeed whose velocity is more than 45° off the path where it
-// is (its speed along the path below cos 45° of its speed) is crossing traffic: yielded to.
-constexpr double kCrossingSpeed = 0.5;     // [m/s]
-constexpr double kCrossingCosine = 0.7071067811865476;
 
 bool LaneChangeRefused(const RoutePath& path, const PathLaneChange& lc, const PlannerSettings& settings,
                        const EgoFootprint& ego, const Horizon& horizon, const std::vector<ObservedObject>& objects,
@@ -52,15 +47,6 @@ bool LaneChangeRefused(const RoutePath& path, const PathLaneChange& lc, const Pl
     }
   }
   return false;
-}
-
-// Where the junction around arc length s begins (its first internal piece), or s outside one.
-double JunctionEntry(const RoutePath& path, double s) {
-  const std::vector<RoutePiece>& pieces = path.pieces();
-  int i = path.SampleAt(s).piece;
-  if (!pieces[i].internal) return s;
-  while (i > 0 && pieces[i - 1].internal) --i;
-  return pieces[i].s_begin;
 }
 
 // Time [s] to cover distance d starting at v0, accelerating at `accel` up to v_max (0 for d ≤ 0).
@@ -238,30 +224,6 @@ SpeedPlan PlanSpeed(const RoutePath& path, const PathSpeedLimit& limit, const Pl
       const PathExtent& x = ext[i][k];
       if (!in_corridor(x, s0, corridor) || x.s_hi < s0 || x.s_lo > s0 + settings.static_lookahead) continue;
       s_stop = std::min(s_stop, x.s_lo - settings.pedestrian_gap - front);
-    }
-  }
-  // Crossing traffic: a vehicle crossing the path (kCrossingCosine) whose predicted footprint
-  // enters the corridor ahead at some stage sets a stop point standstill_gap before it, as a
-  // pedestrian does, moved back to before the junction when that point is inside one: the ego
-  // waits outside a junction, not in it. Not once the front is in a junction, nor when the ego
-  // could no longer stop there comfortably: then it is committed, and stopping in the crossing
-  // would be worse. Followed as a leader only, the ego moved off while the crossing car was
-  // still beside the corridor and met it there (city suite acosta_lefthand_011, t = 144–145 s).
-  // SUMO's vehicles do not yield to the ego.
-  const bool front_in_junction = path.PieceAt(s0 + front).internal;
-  for (size_t i = 0; i < objects.size() && !front_in_junction; ++i) {
-    const ObservedObject& o = objects[i];
-    if (o.object_class == ObjectClass::kPedestrian || o.is_static) continue;
-    const double v_o = o.velocity.norm();
-    if (v_o < kCrossingSpeed) continue;
-    for (int k = 0; k <= N; ++k) {
-      const PathExtent& x = ext[i][k];
-      if (!in_corridor(x, s0, corridor) || x.s_hi < s0 || x.s_lo > s0 + settings.static_lookahead) continue;
-      if (std::abs(path.Along(x.s_mid(), o.velocity)) >= kCrossingCosine * v_o) continue;
-      double stop = x.s_lo - settings.standstill_gap - front;
-      const double entry = JunctionEntry(path, stop + front);
-      if (entry < stop + front) stop = entry - kStopLineGap - front;
-      if (speed * speed / (2.0 * b) <= stop - s0 + kStopTolerance) s_stop = std::min(s_stop, stop);
     }
   }
   // Lane changes: the ego waits before the next transition it has not begun while the target

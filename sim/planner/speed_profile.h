@@ -19,10 +19,6 @@
 //     is followed like a leader instead): ± half width + max(corridor_margin, object_margin) around
 //     the shifted reference, or around the nearest the car can get to it before it arrives
 //     (lateral_reach.h) when the shift comes too late to be driven;
-//   - a stop point standstill_gap before a vehicle crossing the path (velocity > 45° off it)
-//     whose predicted footprint enters the corridor ahead, moved back to before the junction
-//     when it is inside one; not once the front is in a junction, nor when the ego can no
-//     longer stop there at max_decel (docs/planner.md "Speed rule");
 //   - Gipps-type safe following of any other object in the corridor ahead:
 //       v ≤ −bT + sqrt(b²T² + 2b·max(0, gap − standstill_gap + v_l²/(2b)))
 //     (b = max_decel, T = time_gap, v_l the leader's speed along the path);
