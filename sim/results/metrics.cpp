@@ -114,14 +114,13 @@ RunMetrics ComputeMetrics(const RunRecord& record, const PassSettings& settings)
       ev.at_fault = AtFault(ev.kind);
       m.collision_events.push_back(ev);
     };
+    auto find = [](const std::vector<AgentSample>& list, const std::string& id) -> const AgentSample* {
+      const auto it = std::find_if(list.begin(), list.end(), [&](const AgentSample& x) { return x.id == id; });
+      return it == list.end() ? nullptr : &*it;
+    };
     for (const std::string& id : st.collisions) {
-      const AgentSample* a = nullptr;
-      for (const std::vector<AgentSample>* list : {&st.agents, &st.traffic}) {
-        for (const AgentSample& x : *list) {
-          if (a == nullptr && x.id == id) a = &x;
-        }
-      }
-      collide(id, a);
+      const AgentSample* a = find(st.agents, id);
+      collide(id, a != nullptr ? a : find(st.traffic, id));  // SUMO's report: the sample near, or anywhere
     }
     const OrientedBox ego = record.ego_footprint.At(st.ego(kX), st.ego(kY), st.ego(kTheta));
     const double c = std::cos(ego.heading), s = std::sin(ego.heading);
