@@ -39,20 +39,19 @@ build grid --node-files grid.nod.xml --edge-files grid.edg.xml --crossings.guess
 ACOSTA=$SUMO_HOME/tools/sumolib/scenario/scenarios/RealWorld/acosta/acosta_buslanes.net.xml
 BS=$SUMO_HOME/tools/game/bs3d/bs.net.xml
 REAL="--offset.disable-normalization --no-warnings --ignore-errors.edge-type"
-real() {  # real NAME SOURCE-NET [--lefthand] [NETCONVERT-OPTION...]
+real() {  # real NAME SOURCE-NET [--lefthand]
   name=$1; src=$2; shift 2
   tmp="$OUT/.$name.net.xml.tmp"
   if [ "${1:-}" = --lefthand ]; then
-    shift
     plain="$OUT/.$name.plain"
     netconvert --sumo-net-file "$src" $REAL --plain-output-prefix "$plain" >/dev/null
     types=""
     [ -f "$plain.typ.xml" ] && types="--type-files $plain.typ.xml"
     netconvert --node-files "$plain.nod.xml" --edge-files "$plain.edg.xml" $types \
-      --lefthand $REAL "$@" --output-file "$tmp" >/dev/null
+      --lefthand $REAL --output-file "$tmp" >/dev/null
     rm -f "$plain".*.xml
   else
-    netconvert --sumo-net-file "$src" $REAL "$@" --output-file "$tmp" >/dev/null
+    netconvert --sumo-net-file "$src" $REAL --output-file "$tmp" >/dev/null
   fi
   sed '/^<!-- generated on/,/^-->/d' "$tmp" > "$OUT/$name.net.xml"
   rm -f "$tmp"
@@ -61,10 +60,3 @@ real acosta "$ACOSTA"
 real acosta_lefthand "$ACOSTA" --lefthand
 real braunschweig "$BS"
 real braunschweig_lefthand "$BS" --lefthand
-# The city suite's Braunschweig: the import has sidewalks on 120 of its 452 edges, and on 174
-# the car lanes are open to pedestrians, where SUMO's pedestrians walk along the carriageway
-# without regard for vehicles (they walked into the standing ego). netconvert's guess gives
-# 292 edges a sidewalk and leaves 2 shared. The plain nets above keep SUMO's own lanes (issue
-# 12's lane-change example names their lane indices).
-real braunschweig_sidewalks "$BS" --sidewalks.guess
-real braunschweig_sidewalks_lefthand "$BS" --lefthand --sidewalks.guess

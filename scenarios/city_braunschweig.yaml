@@ -1,10 +1,9 @@
 version: 1
 description: >-
-  Braunschweig (OpenStreetMap import shipped with SUMO; sidewalks guessed by netconvert where
-  it had none, maps/build_maps.sh), right-hand traffic: a
+  Braunschweig (OpenStreetMap import shipped with SUMO, sidewalks), right-hand traffic: a
   generated 1 km route among generated traffic (randomTrips.py: cars, bicycles, pedestrians);
   base of the city suite
-map: ../maps/braunschweig_sidewalks.net.xml
+map: ../maps/braunschweig.net.xml
 duration: 180
 seed: 1
 ego:

@@ -6,8 +6,7 @@ execute_process(COMMAND sh ${MAPS}/build_maps.sh ${WORK} RESULT_VARIABLE rc ERRO
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "build_maps.sh failed (${rc}): ${err}")
 endif()
-foreach(net street street_righthand village grid acosta acosta_lefthand braunschweig braunschweig_lefthand
-    braunschweig_sidewalks braunschweig_sidewalks_lefthand)
+foreach(net street street_righthand village grid acosta acosta_lefthand braunschweig braunschweig_lefthand)
   execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${MAPS}/${net}.net.xml ${WORK}/${net}.net.xml
                   RESULT_VARIABLE diff)
   if(NOT diff EQUAL 0)

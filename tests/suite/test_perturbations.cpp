@@ -193,6 +193,6 @@ TEST_CASE("city suite: the committed file expands to distinct generated drives o
   CHECK(seeds.size() == city.size());  // every drive its own route and demand
   CHECK(maps == std::map<std::string, int>{{"acosta.net.xml", 12},
                                            {"acosta_lefthand.net.xml", 12},
-                                           {"braunschweig_sidewalks.net.xml", 12},
-                                           {"braunschweig_sidewalks_lefthand.net.xml", 12}});
+                                           {"braunschweig.net.xml", 12},
+                                           {"braunschweig_lefthand.net.xml", 12}});
 }
