@@ -41,9 +41,10 @@ CollisionKind CollisionKindFromName(const std::string& name) {
   for (const KindName& k : kKinds) {
     if (name == k.name) return k.kind;
   }
-  throw InputError(fmt::format("unknown collision kind '{}' (known: ego_stopped, agent_stopped, rear, front, "
-                               "lateral, unplaced)",
-                               name));
+  throw InputError(
+      fmt::format("unknown collision kind '{}' (known: ego_stopped, agent_stopped, rear, front, "
+                  "lateral, unplaced)",
+                  name));
 }
 
 void CollisionSettings::Validate(const std::string& where) const {
@@ -51,8 +52,8 @@ void CollisionSettings::Validate(const std::string& where) const {
   RequireNonNegative(behind_angle, where + ".behind_angle");
 }
 
-CollisionKind ClassifyCollision(const State& ego, double ego_speed, const EgoFootprint& footprint,
-                                const AgentSample& a, const CollisionSettings& settings) {
+CollisionKind ClassifyCollision(const State& ego, double ego_speed, const EgoFootprint& footprint, const AgentSample& a,
+                                const CollisionSettings& settings) {
   if (ego_speed <= settings.stopped_speed) return CollisionKind::kEgoStopped;
   if (a.velocity.norm() <= settings.stopped_speed) return CollisionKind::kAgentStopped;
   const double heading = ego(kTheta);

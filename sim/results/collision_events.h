@@ -34,7 +34,7 @@ CollisionKind CollisionKindFromName(const std::string& name);
 bool AtFault(CollisionKind kind);
 
 struct CollisionSettings {
-  double stopped_speed = 5e-2;  ///< [m/s], nuPlan's stopped_speed_threshold
+  double stopped_speed = 5e-2;    ///< [m/s], nuPlan's stopped_speed_threshold
   double behind_angle = kPi / 6;  ///< [rad] (30°, nuPlan's is_agent_behind tolerance)
   void Validate(const std::string& where) const;
 };
@@ -55,7 +55,7 @@ struct CollisionEvent {
 
 /// The kind of a contact between the ego (rear-axle pose `ego` of footprint `footprint`, speed
 /// `ego_speed`) and agent sample `a`.
-CollisionKind ClassifyCollision(const State& ego, double ego_speed, const EgoFootprint& footprint,
-                                const AgentSample& a, const CollisionSettings& settings = {});
+CollisionKind ClassifyCollision(const State& ego, double ego_speed, const EgoFootprint& footprint, const AgentSample& a,
+                                const CollisionSettings& settings = {});
 
 }  // namespace clearance::sim

@@ -186,8 +186,8 @@ RunMetrics ComputeMetrics(const RunRecord& record, const PassSettings& settings)
   std::sort(m.collision_events.begin(), m.collision_events.end(), [](const CollisionEvent& a, const CollisionEvent& b) {
     return a.time != b.time ? a.time < b.time : a.agent < b.agent;
   });
-  m.at_fault_collisions = static_cast<int>(
-      std::count_if(m.collision_events.begin(), m.collision_events.end(), [](const CollisionEvent& e) { return e.at_fault; }));
+  m.at_fault_collisions = static_cast<int>(std::count_if(m.collision_events.begin(), m.collision_events.end(),
+                                                         [](const CollisionEvent& e) { return e.at_fault; }));
 
   // Comfort over the run and the pass windows; road compliance, time to collision, progress.
   const ComfortSeries comfort(record);

@@ -242,9 +242,9 @@ std::string ReportHtml(const SuiteReport& r, const ReportHtmlInputs& in) {
        "<tbody>\n";
   for (const VariantSummary* v : {&n, &b}) {
     s += "<tr>" + Text(VariantName(v->variant)) + Int(v->runs) + Int(v->failed_runs) + Int(v->collisions) +
-         Int(v->runs_with_collision) + Int(v->at_fault_collisions) + Num(v->max_tube_violation, 3) + Num(v->max_abs_yaw_rate, 3) +
-         Num(v->max_abs_lateral_accel, 3) + Num(v->max_abs_lateral_jerk, 3) + Num(v->max_rms_lateral_error, 3) +
-         "</tr>\n";
+         Int(v->runs_with_collision) + Int(v->at_fault_collisions) + Num(v->max_tube_violation, 3) +
+         Num(v->max_abs_yaw_rate, 3) + Num(v->max_abs_lateral_accel, 3) + Num(v->max_abs_lateral_jerk, 3) +
+         Num(v->max_rms_lateral_error, 3) + "</tr>\n";
   }
   s += "</tbody></table>\n";
   s += "<h2 id=\"solver\">Solver (the paper's Table I; wall clock on the machine that ran the suite, N = 60)</h2>\n";

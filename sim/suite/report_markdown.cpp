@@ -68,11 +68,13 @@ std::string CollisionsMarkdown(const SuiteReport& r) {
     }
   }
   if (count == 0) return "";
-  return fmt::format("\n## Collisions\n\n{} collisions, each at its first contact, classified as nuPlan's at-fault "
-                     "collision metric does (docs/outputs.md, \"Collisions and fault\"): not at fault when the ego "
-                     "stood or the agent came from behind.\n\n| scenario | variant | agent | class | time [s] | kind | "
-                     "at fault | ego speed [m/s] | agent speed [m/s] | footprints touch |\n|---|---|---|---|---:|---|---|---:|---:|---|\n",
-                     count) +
+  return fmt::format(
+             "\n## Collisions\n\n{} collisions, each at its first contact, classified as nuPlan's at-fault "
+             "collision metric does (docs/outputs.md, \"Collisions and fault\"): not at fault when the ego "
+             "stood or the agent came from behind.\n\n"
+             "| scenario | variant | agent | class | time [s] | kind | at fault | ego speed [m/s] | agent speed [m/s] | "
+             "footprints touch |\n|---|---|---|---|---:|---|---|---:|---:|---|\n",
+             count) +
          rows;
 }
 
@@ -169,15 +171,16 @@ std::string ReportMarkdown(const SuiteReport& r, bool have_png) {
                    "scenarios: median {} s, mean {} s, max {} s.\n",
                    r.time_lost.scenarios, Cell(r.time_lost.median), Cell(r.time_lost.mean), Cell(r.time_lost.max));
   s += "\n## Safety and comfort\n\n";
-  s += fmt::format("| variant | runs | failed | collisions (runs) | at fault | max tube violation [m] | runs > {:g} m | "
-                   "max yaw rate [rad/s] | max lat. accel [m/s²] | max lat. jerk [m/s³] | max RMS lat. error [m] |\n",
-                   r.tube_tolerance);
+  s += fmt::format(
+      "| variant | runs | failed | collisions (runs) | at fault | max tube violation [m] | runs > {:g} m | "
+      "max yaw rate [rad/s] | max lat. accel [m/s²] | max lat. jerk [m/s³] | max RMS lat. error [m] |\n",
+      r.tube_tolerance);
   s += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const VariantSummary* v : {&n, &b}) {
     s += fmt::format("| {} | {} | {} | {} ({}) | {} | {:.3f} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |\n",
                      VariantName(v->variant), v->runs, v->failed_runs, v->collisions, v->runs_with_collision,
-                     v->at_fault_collisions, v->max_tube_violation, v->runs_with_tube_violation, v->max_abs_yaw_rate, v->max_abs_lateral_accel,
-                     v->max_abs_lateral_jerk, v->max_rms_lateral_error);
+                     v->at_fault_collisions, v->max_tube_violation, v->runs_with_tube_violation, v->max_abs_yaw_rate,
+                     v->max_abs_lateral_accel, v->max_abs_lateral_jerk, v->max_rms_lateral_error);
   }
   s += CollisionsMarkdown(r);
   s += ComfortMarkdown(r);

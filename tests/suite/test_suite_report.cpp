@@ -179,8 +179,9 @@ TEST_CASE("collisions: the at-fault count and each kind per variant, every colli
   CHECK(Read(d / "report.md").find("## Collisions") == std::string::npos);  // none, no section
   const fs::path run = d / "runs/cars/biasing/summary.json";
   RunSummary s = RunSummaryFromJson(nlohmann::json::parse(Read(run)), run.string());
-  s.metrics.collision_events = {{"car_7", ObjectClass::kCar, 3.5, CollisionKind::kEgoStopped, false, 0.0, 4.25, true},
-                                {"ped_2", ObjectClass::kPedestrian, 5.0, CollisionKind::kFront, true, 2.5, 1.25, false}};
+  s.metrics.collision_events = {
+      {"car_7", ObjectClass::kCar, 3.5, CollisionKind::kEgoStopped, false, 0.0, 4.25, true},
+      {"ped_2", ObjectClass::kPedestrian, 5.0, CollisionKind::kFront, true, 2.5, 1.25, false}};
   s.metrics.collisions = 2;
   s.metrics.collision_agents = {"car_7", "ped_2"};
   s.metrics.at_fault_collisions = 1;
@@ -198,7 +199,8 @@ TEST_CASE("collisions: the at-fault count and each kind per variant, every colli
   CHECK(md.find("| biasing | 3 | 0 | 2 (1) | 1 |") != std::string::npos);
   CHECK(md.find("2 collisions, each at its first contact") != std::string::npos);
   CHECK(md.find("| cars | biasing | car_7 | car | 3.50 | ego_stopped | no | 0.00 | 4.25 | yes |") != std::string::npos);
-  CHECK(md.find("| cars | biasing | ped_2 | pedestrian | 5.00 | front | yes | 2.50 | 1.25 | no (SUMO's report) |") != std::string::npos);
+  CHECK(md.find("| cars | biasing | ped_2 | pedestrian | 5.00 | front | yes | 2.50 | 1.25 | no (SUMO's report) |") !=
+        std::string::npos);
 }
 
 TEST_CASE("shards in separate directories merge byte-identically to the single run") {
