@@ -132,8 +132,9 @@ struct Planner::Impl {
     out.s = s0;
     out.stage_s = speed.s;
     out.speed_command = speed.v[0];
-    out.lane = path.PieceAt(s0).lane;
-    out.route_remaining = path.length() - (s0 + ego.front() + speed.v[0] * Ts);
+    const double front_next = s0 + ego.front() + speed.v[0] * Ts;
+    out.lane = path.PieceAt(std::min(front_next, path.length())).lane;
+    out.route_remaining = path.length() - front_next;
     out.overtaking = passing.active ? passing.id : std::string();
     out.safety_speed_cap = safety_cap.Lowest();
     return out;

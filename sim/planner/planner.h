@@ -53,7 +53,9 @@ struct PlannerOutput {
   std::vector<Stage> stages;
   std::vector<StageSelection> selection;  ///< N+1; object indices refer to PlannerInput::objects
   double speed_command = 0.0;  ///< speed the ego should drive over the next step [m/s]
-  std::string lane;            ///< route lane the ego is on now
+  /// Route lane under the ego's FRONT bumper after this step: SUMO's reference point of the ego,
+  /// the lane its map matching is told (inside junctions too).
+  std::string lane;
   /// Distance along the path from where the ego's FRONT bumper (rear axle + EgoFootprint::front())
   /// will be after this step (speed_command·Ts further) to the end of the route [m]. ≤ 0 means
   /// this step would carry the front past the end of the last lane (off the network at a dead

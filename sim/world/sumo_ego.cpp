@@ -14,6 +14,7 @@ namespace clearance::sim {
 
 namespace {
 constexpr const char* kEgoBaseType = "ego_base";
+constexpr double kOnLaneMargin = 0.05;  ///< inside SUMO's limit of a vehicle on its lane [m]
 }  // namespace
 
 void WriteEgoType(const std::string& path) {
@@ -22,7 +23,32 @@ void WriteEgoType(const std::string& path) {
                                     kEgoBaseType));
 }
 
-EgoStart AddEgo(const ScenarioPlacement& placement, const EgoFootprint& footprint) {
+std::vector<std::string> SumoEgo::Window() const {
+  const auto at = [&](std::size_t i) { return planned_.begin() + static_cast<std::ptrdiff_t>(i); };
+  return {at(index_ > 0 ? index_ - 1 : 0), at(std::min(planned_.size(), index_ + 2))};
+}
+
+void SumoEgo::Follow() {
+  off_ = libsumo::Vehicle::getLaneID(kEgoId).empty();  // off the network (the road id stays the last edge's)
+  if (off_) return;
+  const std::string road = libsumo::Vehicle::getRoadID(kEgoId);
+  if (road[0] == ':') return;
+  if (index_ + 1 < planned_.size() && road == planned_[index_ + 1]) {
+    ++index_;
+  } else if (road == planned_[index_] || (index_ > 0 && road == planned_[index_ - 1])) {
+    if (!replaced_) return;
+  } else {
+    replaced_ = true;  // on an edge off the route (the oncoming lane): SUMO's route is that edge now
+    return;
+  }
+  replaced_ = false;
+  // A route of its own, not setRoute: setRoute keeps every edge passed in front of the new ones.
+  const std::string id = fmt::format("ego_route_{}", ++routes_);
+  libsumo::Route::add(id, Window());
+  libsumo::Vehicle::setRouteID(kEgoId, id);
+}
+
+EgoStart AddEgo(const ScenarioPlacement& placement, const EgoFootprint& footprint, const SumoEgo& sumo_ego) {
   const EgoConfig& e = placement.scenario().ego;
   const SumoNetwork& net = placement.network();
   placement.CheckRoute(e.route, "ego.route", "passenger");
@@ -46,7 +72,7 @@ EgoStart AddEgo(const ScenarioPlacement& placement, const EgoFootprint& footprin
   libsumo::VehicleType::setVehicleClass("ego_type", "passenger");
   libsumo::VehicleType::setMaxSpeed("ego_type", 50.0);
   try {
-    libsumo::Route::add("ego_route", e.route);
+    libsumo::Route::add("ego_route", sumo_ego.Window());
     libsumo::Vehicle::add(kEgoId, "ego_route", "ego_type", "now", std::to_string(lane.index),
                           fmt::format("{}", e.start_pos + footprint.front()), fmt::format("{}", e.start_speed));
     libsumo::Vehicle::setSpeedMode(kEgoId, 0);
@@ -73,11 +99,18 @@ void CheckEgoInserted(const ScenarioPlacement& placement, const std::string& sum
                              sumo_said.empty() ? "" : "; SUMO: ", sumo_said));
 }
 
-void MoveEgo(const State& pose, double speed, const EgoFootprint& footprint, double match_range,
-             const LaneGeometry* lane) {
-  const Point front = pose.head<2>() + footprint.front() * Point(std::cos(pose(kTheta)), std::sin(pose(kTheta)));
+void SumoEgo::Move(const State& pose, double speed, const EgoFootprint& footprint, double match_range,
+                   const LaneGeometry* lane) const {
+  Point front = pose.head<2>() + footprint.front() * Point(std::cos(pose(kTheta)), std::sin(pose(kTheta)));
+  int keep_route = 2;  // any lane
+  if (lane) {
+    const ClosestPoint c = ClosestOnPolyline(lane->shape, front);
+    const double limit = 0.5 * (lane->width + footprint.width) - kOnLaneMargin;
+    if (off_ && c.distance > limit) front = c.point + (front - c.point) * (limit / c.distance);
+    if (!replaced_ && (off_ || c.distance <= 0.5 * lane->width)) keep_route = 3;  // only the route
+  }
   libsumo::Vehicle::moveToXY(kEgoId, lane ? lane->edge : "", lane ? lane->index : -1, front.x(), front.y(),
-                             SumoAngleFromHeading(pose(kTheta)), 2, match_range);
+                             SumoAngleFromHeading(pose(kTheta)), keep_route, match_range);
   libsumo::Vehicle::setSpeed(kEgoId, speed);
 }
 

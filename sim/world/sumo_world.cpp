@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -42,6 +43,7 @@ struct SumoWorld::Impl {
   long steps = 0;  ///< SUMO steps taken
   std::unique_ptr<SumoGui> gui;                  ///< with settings.gui.enabled
   EgoStart start;
+  std::optional<SumoEgo> sumo_ego;  ///< the ego's route in SUMO and its placement
   State commanded = State::Zero();
   double commanded_speed = 0.0;
   bool have_command = false;
@@ -163,7 +165,8 @@ SumoWorld::SumoWorld(const Scenario& scenario, unsigned seed, const EgoFootprint
   m.perception = std::make_unique<SumoPerception>(m.agents.static_ids, m.agents.person_size);
   for (int i = 0; i < settings.warmup_steps; ++i) m.StepSumo();
 
-  m.start = AddEgo(placement, ego);
+  m.sumo_ego.emplace(placement.scenario().ego.route);
+  m.start = AddEgo(placement, ego, *m.sumo_ego);
   m.commanded = m.start.state;
   m.commanded_speed = m.start.speed;
   // The insertion step (what SUMO says about it goes into our message), then the first
@@ -180,8 +183,9 @@ SumoWorld::SumoWorld(const Scenario& scenario, unsigned seed, const EgoFootprint
   }
   CheckEgoInserted(placement, sumo_said, waited);
   if (!sumo_said.empty()) std::cerr << "SUMO: " << sumo_said << '\n';
-  MoveEgo(m.commanded, m.commanded_speed, ego, settings.perception_range);
+  m.sumo_ego->Move(m.commanded, m.commanded_speed, ego, settings.perception_range);
   m.StepSumo();
+  m.sumo_ego->Follow();
   if (libsumo::Vehicle::getLaneID(kEgoId).empty()) {
     placement.Fail("ego.start_offset", fmt::format("the ego starts off the network at ({:.2f}, {:.2f})",
                                                    m.start.state(kX), m.start.state(kY)));
@@ -214,10 +218,9 @@ void SumoWorld::Step() {
   Impl& m = *impl_;
   if (m.ego_gone) throw std::runtime_error("SumoWorld::Step: the ego has left the simulation");
   if (m.have_command) {
-    // Junction-internal lanes overlap: there SUMO's own matching is left alone.
     const auto it = m.network.road.lanes.find(m.lane_hint);
-    const LaneGeometry* hint = it == m.network.road.lanes.end() || it->second.internal ? nullptr : &it->second;
-    MoveEgo(m.commanded, m.commanded_speed, m.ego, m.settings.perception_range, hint);
+    const LaneGeometry* hint = it == m.network.road.lanes.end() ? nullptr : &it->second;
+    m.sumo_ego->Move(m.commanded, m.commanded_speed, m.ego, m.settings.perception_range, hint);
   }
   if (m.gui) {
     m.gui->Footprint("clearance.ego", m.ego.At(m.commanded(kX), m.commanded(kY), m.commanded(kTheta)),
@@ -232,6 +235,7 @@ void SumoWorld::Step() {
   }
   m.StepSumo();
   for (const std::string& id : libsumo::Simulation::getArrivedIDList()) m.ego_gone = m.ego_gone || id == kEgoId;
+  if (!m.ego_gone) m.sumo_ego->Follow();
 
   std::set<std::string> hits;
   for (const libsumo::TraCICollision& c : libsumo::Simulation::getCollisions()) {

@@ -312,6 +312,10 @@ TEST_CASE("closed loop: grid_traffic with a steering-rate bound of 0.05 1/(m s) 
   CAPTURE(r.metrics.max_tube_violation, r.metrics.min_clearance, r.result.end_reason);
   CHECK(r.result.end_reason == "route_end");
   CHECK(r.metrics.max_tube_violation <= 0.05);
-  CHECK(r.metrics.collisions == 0);
+  // The slow left turn crosses the bike lane while cyclist_1 rides straight on: the footprints
+  // keep apart (0.31 m), but SUMO reports a junction collision of its own shape of the ego (whose
+  // back follows the route's junction lane, not the ego's heading). The check is on the footprints.
+  CHECK(r.metrics.min_clearance > 0.1);
+  for (const CollisionEvent& e : r.metrics.collision_events) CHECK_FALSE(e.footprints_touch);
   CHECK(r.result.solver_failures == 0);
 }

@@ -3,12 +3,18 @@
 // change, issue 12's example) and on Bologna's Acosta (two lanes at once, before a left turn).
 // Checked: the ego ends in the lane the turn needs (SUMO's own lane of the ego, from its map
 // matching of the commanded pose), no collision, tube violation ≤ 0.05 m, |lateral acceleration|
-// ≤ 3 m/s², and the ego reaches the edge after the turn.
+// ≤ 3 m/s², and the ego reaches the edge after the turn. And SUMO sees the ego where it drives:
+// its route in SUMO is always a window of the planned route, moved on edge by edge (mapped onto
+// another junction lane, SUMO would replace it by that lane's two edges and the ego's foes at every
+// later junction would stop yielding to it), and every junction lane SUMO puts it on is one the
+// planner's lane plan uses.
 
 #include <algorithm>
 #include <set>
 
 #include <catch2/catch.hpp>
+
+#include <libsumo/libsumo.h>
 
 #include "closed_loop_fixtures.h"
 
@@ -17,17 +23,26 @@ using namespace clearance::sim;
 
 namespace {
 
-// SumoWorld, recording SUMO's lane of the ego after every step.
+// SumoWorld, recording SUMO's lane and route of the ego after every step, and the planner's lanes.
 class LaneRecordingWorld final : public testing::ObservedSumoWorld {
  public:
   using ObservedSumoWorld::ObservedSumoWorld;
+  void HintEgoLane(const std::string& lane) override {
+    ObservedSumoWorld::HintEgoLane(lane);
+    planned.insert(lane);
+  }
   void Step() override {
     ObservedSumoWorld::Step();
     const std::string lane = world_.EgoLane();
     if (lanes.empty() || lanes.back() != lane) lanes.push_back(lane);
+    if (routes.empty() || routes.back() != libsumo::Vehicle::getRoute("ego")) {
+      routes.push_back(libsumo::Vehicle::getRoute("ego"));
+    }
   }
 
   std::vector<std::string> lanes;  ///< SUMO's lanes of the ego, consecutive duplicates dropped
+  std::vector<std::vector<std::string>> routes;  ///< SUMO's routes of the ego, likewise
+  std::set<std::string> planned;   ///< the planner's lanes of the ego (HintEgoLane)
 };
 
 void CheckLaneChange(const std::string& name, const std::string& start_lane, const std::string& turn_lane,
@@ -52,6 +67,19 @@ void CheckLaneChange(const std::string& name, const std::string& start_lane, con
     return l.rfind(after_turn_edge + "_", 0) == 0;
   });
   CHECK(after);
+
+  // The i-th route SUMO had is the planned route's window at edge i: edges i − 1 to i + 1.
+  REQUIRE(world.routes.size() == s.ego.route.size());
+  const auto at = [&](std::size_t i) { return s.ego.route.begin() + static_cast<std::ptrdiff_t>(i); };
+  for (std::size_t i = 0; i < world.routes.size(); ++i) {
+    CAPTURE(i);
+    CHECK(world.routes[i] == std::vector<std::string>(at(i > 0 ? i - 1 : 0), at(std::min(s.ego.route.size(), i + 2))));
+  }
+  for (const std::string& l : world.lanes) {
+    if (l.rfind(':', 0) != 0) continue;
+    CAPTURE(l);
+    CHECK(world.planned.count(l) == 1);
+  }
 }
 
 }  // namespace

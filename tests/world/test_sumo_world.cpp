@@ -190,6 +190,30 @@ TEST_CASE("sumo_world: the ego is placed exactly where commanded, as a front bum
   CHECK(world.EgoLane() == "WM_2");
 }
 
+TEST_CASE("sumo_world: a front past SUMO's limit of its lane is placed at that limit, on the lane") {
+  // SUMO drops a vehicle off the network when its front is more than half the lane's width plus
+  // half its own from the centreline (the ego's nose past the kerb at a tight corner); after such
+  // a step the world gives SUMO the nearest front position it can hold, on the planner's lane.
+  SumoWorld world(Street(""), 1, EgoFootprint{});
+  const EgoFootprint ego;
+  const LaneGeometry& lane = world.road().lanes.at("WM_2");
+  const double limit = 0.5 * (lane.width + ego.width);
+  State s = world.ego_start();
+  const Point centre = ClosestOnPolyline(lane.shape, s.head<2>() + Point(ego.front(), 0.0)).point;
+  s(kY) = centre.y() + limit + 0.3;  // toward the bike lane and sidewalk (cars not allowed there)
+  world.HintEgoLane("WM_2");
+  world.CommandEgo(s, 0.0);
+  world.Step();
+  CHECK_FALSE(world.EgoOnNetwork());  // SUMO's own limit
+  world.CommandEgo(s, 0.0);
+  world.Step();
+  CHECK(world.EgoLane() == "WM_2");
+  CHECK(world.EgoOnNetwork());
+  const libsumo::TraCIPosition p = libsumo::Vehicle::getPosition("ego");
+  CHECK(p.x == Approx(s(kX) + ego.front()).margin(1e-6));
+  CHECK(p.y - centre.y() == Approx(limit - 0.05).margin(1e-6));
+}
+
 TEST_CASE("sumo_world: other agents see the ego: a follower stops behind it") {
   SumoWorld world(Street("agents: [{id: follower, type: car, route: [WM, ME], depart_pos: 0, speed: 10}]\n"),
                   1, EgoFootprint{});
