@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -69,14 +70,15 @@ void RemoveOtherShardings(const fs::path& shards, int count) {
 }
 
 // Temporary run directories a killed `clearance run` child left: `<variant>.tmp-XXXXXX` in a
-// unit directory of this suite (ours by construction).
-void RemoveStaleTemporaries(const fs::path& unit_dir) {
+// unit directory of this suite (ours by construction), of `only` or of every variant.
+void RemoveStaleTemporaries(const fs::path& unit_dir, std::optional<Variant> only = std::nullopt) {
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(unit_dir, ec)) {
     const std::string f = e.path().filename().string();
     for (const Variant v : kVariants) {
       const std::string prefix = std::string(VariantName(v)) + ".tmp-";
-      if (f.size() == prefix.size() + 6 && f.compare(0, prefix.size(), prefix) == 0 && e.is_directory()) {
+      if ((!only || *only == v) && f.size() == prefix.size() + 6 && f.compare(0, prefix.size(), prefix) == 0 &&
+          e.is_directory()) {
         fs::remove_all(e.path(), ec);
       }
     }
@@ -231,6 +233,9 @@ SuiteRunSummary RunSuite(const SuiteConfig& suite, const SuiteRunOptions& option
             if (!entry.ok) {
               ++summary.failed;
               RemoveEarlierOutputs(jobs[i].out);
+              // A child killed by a signal (libsumo aborting on an assertion) had no time to
+              // remove its temporary directory; the other variant may still be running.
+              RemoveStaleTemporaries(jobs[i].out.parent_path(), jobs[i].variant);
             }
             manifest.runs.push_back(std::move(entry));
             ++done;

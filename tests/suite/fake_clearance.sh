@@ -2,7 +2,8 @@
 # A stand-in for `clearance run SCENARIO --biasing on|off --out DIR` in the suite-runner unit
 # tests (tests/suite/test_suite_runner.cpp): writes a minimal run directory without SUMO, and fails on
 # demand so the runner's failure handling can be checked:
-#   scenario name containing "crash"  -> the biasing run kills itself with SIGSEGV
+#   scenario name containing "crash"  -> the biasing run makes its temporary output directory
+#                                        (as the real one does) and kills itself with SIGSEGV
 #   scenario name containing "broken" -> the nominal run prints an error and exits 2
 #   scenario name containing "hang"   -> sleeps (for the timeout)
 #   FAKE_CLEARANCE_FAIL set           -> every run prints an error and exits 1
@@ -11,7 +12,7 @@ set -e
 [ "$1" = run ] || { echo "error: expected 'run'" >&2; exit 2; }
 scenario=$2; biasing=$4; out=$6
 name=$(sed -n 's/^name: //p' "$scenario")
-case "$name" in *crash*) [ "$biasing" = on ] && kill -SEGV $$ ;; esac
+case "$name" in *crash*) [ "$biasing" = on ] && mktemp -d "$out.tmp-XXXXXX" >/dev/null && kill -SEGV $$ ;; esac
 case "$name" in *broken*) [ "$biasing" = off ] && { echo "error: $scenario: agents[0].at.lane: no lane 'XX_9'" >&2; exit 2; } ;; esac
 case "$name" in *hang*) exec sleep 30 ;; esac
 [ -z "${FAKE_CLEARANCE_FAIL:-}" ] || { echo "error: $scenario: the run failed (FAKE_CLEARANCE_FAIL)" >&2; exit 1; }

@@ -73,6 +73,11 @@ variations:
     CHECK(fs::exists(all / "runs" / e.name / "scenario.yaml"));
     CHECK(fs::exists(all / "runs" / e.name / (std::string(VariantName(e.variant)) + ".log")));
   }
+  // The crashed child's temporary directory is gone with it (it had no time to remove it).
+  for (const auto& f : fs::directory_iterator(all / "runs" / "crash_000")) {
+    CAPTURE(f.path());
+    CHECK(f.path().filename().string().find(".tmp-") == std::string::npos);
+  }
   // The report was written and returned: 4 nominal passes at 1.0 m, 4 biasing at 1.5 m.
   REQUIRE(s.report.has_value());
   CHECK(s.report->failed_runs() == 2);
