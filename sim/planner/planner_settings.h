@@ -35,6 +35,7 @@ struct PlannerSettings {
   double time_gap = 1.5;             ///< following time gap to a leader [s]
   double standstill_gap = 4.0;       ///< gap kept to a stopped leader [m]
   double pedestrian_gap = 2.0;       ///< the ego's front stops this far before a pedestrian [m]
+  double pedestrian_pass_speed = 3.0;  ///< passing beside a pedestrian walking toward the ego in its path [m/s]
   double corridor_margin = 0.3;      ///< objects this close to the ego's swept path are "in the path" [m]
   /// Fraction of the steering-rate bound the path's speed limit plans with (speed_profile.h,
   /// SteeringLimits), in (0, 1]: the rest is left for corrections and the curvature lag.
@@ -78,6 +79,7 @@ inline constexpr PlannerField kPlannerFields[] = {
     CLEARANCE_PLANNER_FIELD("time_gap", time_gap),
     CLEARANCE_PLANNER_FIELD("standstill_gap", standstill_gap),
     CLEARANCE_PLANNER_FIELD("pedestrian_gap", pedestrian_gap),
+    CLEARANCE_PLANNER_FIELD("pedestrian_pass_speed", pedestrian_pass_speed),
     CLEARANCE_PLANNER_FIELD("corridor_margin", corridor_margin),
     CLEARANCE_PLANNER_FIELD("steering_margin", steering_margin),
 };

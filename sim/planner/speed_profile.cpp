@@ -17,6 +17,9 @@ constexpr double kGapLookBehind = 100.0, kGapLookAhead = 50.0;
 // A pedestrian moving along the path at least this fast, in the corridor at every stage, is
 // followed like a leader [m/s].
 constexpr double kWalkingAlong = 0.3;
+// A walking pedestrian still counts as passed beside when the ego is this much closer to it than
+// the corridor's half-width: the ego rides the tube's soft bound, which lies on the corridor's edge [m].
+constexpr double kPassSlack = 0.05;
 
 bool LaneChangeRefused(const RoutePath& path, const PathLaneChange& lc, const PlannerSettings& settings,
                        const EgoFootprint& ego, const Horizon& horizon, const std::vector<ObservedObject>& objects,
@@ -205,10 +208,37 @@ SpeedPlan PlanSpeed(const RoutePath& path, const PathSpeedLimit& limit, const Pl
   // while the ego creeps on behind it, and the MPC, told the car stops, would not correct its
   // heading. Any other pedestrian whose predicted footprint enters the corridor ahead sets a
   // stop point before it.
-  std::vector<bool> walks_ahead(objects.size(), false);
+  //
+  // Neither holds for a pedestrian walking toward the ego that it can pass beside: its predicted
+  // footprints, over the whole horizon, stay on one side of a lateral position that the rear
+  // axle can reach where the front gets to them (LateralReach) and the body may take there
+  // (ShiftLimits), with the corridor's half-width to spare. The tube (object selector) keeps the
+  // ego clear of it, and the ego passes it at no more than pedestrian_pass_speed. SUMO's
+  // pedestrians on a carriageway without sidewalk walk along the lane edge and ignore cars:
+  // stopping for one coming head-on only had it walk into the standing ego (city suite,
+  // braunschweig_011).
+  auto passable = [&](size_t i) {
+    if (path.Along(ext[i][0].s_mid(), objects[i].velocity) > -kWalkingAlong) return false;
+    double e_lo = std::numeric_limits<double>::infinity(), e_hi = -e_lo, s_near = e_lo;
+    for (const PathExtent& x : ext[i]) {
+      if (!x.valid) continue;
+      e_lo = std::min(e_lo, x.e_lo);
+      e_hi = std::max(e_hi, x.e_hi);
+      s_near = std::min(s_near, x.s_lo);
+    }
+    if (!(e_lo <= e_hi)) return false;
+    const double s_meet = std::max(s0, s_near - front);
+    const auto [band_lo, band_hi] = reach.At(s_meet);
+    const auto [road_right, road_left] = ShiftLimits(path.SampleAt(s_meet + front), settings);
+    const double lo = std::max(band_lo, road_right + hw), hi = std::min(band_hi, road_left - hw);
+    return std::max(lo, e_hi + corridor) <= hi + kPassSlack || lo - kPassSlack <= std::min(hi, e_lo - corridor);
+  };
+  std::vector<bool> walks_ahead(objects.size(), false), passed_beside(objects.size(), false);
   for (size_t i = 0; i < objects.size(); ++i) {
     const ObservedObject& o = objects[i];
     if (o.object_class != ObjectClass::kPedestrian || o.is_static) continue;
+    passed_beside[i] = ext[i][0].valid && passable(i);
+    if (passed_beside[i]) continue;
     bool along = true;
     for (int k = 0; k <= N && along; ++k) {
       const PathExtent& x = ext[i][k];
@@ -218,12 +248,22 @@ SpeedPlan PlanSpeed(const RoutePath& path, const PathSpeedLimit& limit, const Pl
     walks_ahead[i] = along;
   }
   double s_stop = light_stop;
+  double s_pass = std::numeric_limits<double>::infinity();  // where the front reaches a pedestrian passed beside
   for (size_t i = 0; i < objects.size(); ++i) {
     if (objects[i].object_class != ObjectClass::kPedestrian || walks_ahead[i]) continue;
     for (int k = 0; k <= N; ++k) {
       const PathExtent& x = ext[i][k];
-      if (!in_corridor(x, s0, corridor) || x.s_hi < s0 || x.s_lo > s0 + settings.static_lookahead) continue;
-      s_stop = std::min(s_stop, x.s_lo - settings.pedestrian_gap - front);
+      if (!x.valid || x.s_lo > s0 + settings.static_lookahead) continue;
+      if (!passed_beside[i]) {
+        if (in_corridor(x, s0, corridor) && x.s_hi >= s0) s_stop = std::min(s_stop, x.s_lo - settings.pedestrian_gap - front);
+        continue;
+      }
+      // Passed beside: slow from where the front reaches it till the body is past, while it is
+      // in the corridor about the reference (the ego's own swerve round it does not count).
+      const double o = shift.Offset(x.s_mid());
+      if (x.s_hi >= s0 - ego.rear_overhang && x.e_hi - o > -corridor && x.e_lo - o < corridor) {
+        s_pass = std::min(s_pass, x.s_lo - front);
+      }
     }
   }
   // Lane changes: the ego waits before the next transition it has not begun while the target
@@ -266,6 +306,10 @@ SpeedPlan PlanSpeed(const RoutePath& path, const PathSpeedLimit& limit, const Pl
     double allow = std::min({limit.At(s), leader_limit(k, s), limit.CatchUp(mismatch)});
     mismatch = std::max(0.0, mismatch - limit.catch_up_rate() * Ts);
     if (std::isfinite(s_stop)) allow = std::min(allow, std::sqrt(2.0 * b * std::max(0.0, s_stop - s)));
+    if (std::isfinite(s_pass)) {
+      const double v_pass = settings.pedestrian_pass_speed;
+      allow = std::min(allow, std::sqrt(v_pass * v_pass + 2.0 * b * std::max(0.0, s_pass - s)));
+    }
     if (safety_cap != nullptr) allow = std::min(allow, safety_cap->At(s, b));
     double vk = std::min(v_prev + settings.max_accel * Ts, allow);
     vk = std::max({vk, v_prev - settings.emergency_decel * Ts, 0.0});

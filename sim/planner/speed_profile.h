@@ -16,7 +16,8 @@
 //     pinch");
 //   - a stop point pedestrian_gap before the first pedestrian whose predicted footprint enters
 //     the ego's swept corridor ahead (one walking ahead along the corridor, in it at every stage,
-//     is followed like a leader instead): ± half width + max(corridor_margin, object_margin) around
+//     is followed like a leader instead, one walking toward the ego that it can pass beside is
+//     passed at ≤ pedestrian_pass_speed): ± half width + max(corridor_margin, object_margin) around
 //     the shifted reference, or around the nearest the car can get to it before it arrives
 //     (lateral_reach.h) when the shift comes too late to be driven;
 //   - Gipps-type safe following of any other object in the corridor ahead:

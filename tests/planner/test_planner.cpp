@@ -275,6 +275,48 @@ TEST_CASE("planner: a pedestrian walking ahead in the lane is followed, with pla
   CHECK(last_stage_speed > 0.9);
 }
 
+TEST_CASE("planner: a pedestrian walking toward the ego in the lane is passed beside where there is room") {
+  const bool lefthand = GENERATE(true, false);
+  // Its centre this far toward the kerb from the lane centre: 1.0 m (0.35 m inside the lane's
+  // edge) or 0.5 m, and the body fits between it and the lane's centre-side limit (1.6 m +
+  // oncoming_reach); on the lane centre it does not.
+  const double offset = GENERATE(1.0, 0.5, 0.0);
+  CAPTURE(lefthand, offset);
+  const RoadModel road = StraightStreet(lefthand, 300.0);
+  const double k = road.kerb_sign();
+  const PlannerSettings s;
+  const ObservedObject ped = MovingObject("p", ObjectClass::kPedestrian, {80.0, k * (1.6 + offset), 0.0, 0.5, 0.5},
+                                         Point(-1.2, 0.0));
+  Planner planner(road, {"AB"}, s, kEgo, kHorizon);
+  // The ego moves sideways into the tube of its whole horizon at ≤ 0.4 m/s, as the MPC would.
+  double x = 10.0, e = 0.0, v = 8.0, t = 0.0, min_v = v, min_gap = 1e9, max_v_beside = 0.0;
+  for (int step = 0; step < 400; ++step) {
+    const ObservedObject now = Advance(ped, t);
+    if (x - kEgo.rear_overhang > now.box.x + 0.25) break;  // passed
+    const PlannerOutput out = planner.Plan(At(x, k * 1.6 + e, 0.0, v, {now}));
+    CheckTubeOrdered(out);
+    double lo = -1e9, hi = 1e9;
+    for (const Stage& st : out.stages) lo = std::max(lo, st.e_lat_min), hi = std::min(hi, st.e_lat_max);
+    e += std::clamp(std::clamp(0.0, lo, hi) - e, -0.02, 0.02);
+    v = out.speed_command;
+    min_v = std::min(min_v, v);
+    if (std::abs(now.box.x - (x + 0.5 * (kEgo.front() - kEgo.rear_overhang))) < 0.5 * kEgo.length + 0.25) {
+      min_gap = std::min(min_gap, offset - 0.25 - (k * e + kHw));  // sideways, body to pedestrian
+      max_v_beside = std::max(max_v_beside, v);
+    }
+    x += v * kHorizon.Ts;
+    t += kHorizon.Ts;
+  }
+  if (offset > 0.0) {
+    // No stop for it (standing, it would walk into the car): the ego slows to pass it.
+    CHECK(min_v >= s.pedestrian_pass_speed - 0.1);
+    CHECK(max_v_beside <= s.pedestrian_pass_speed + 1e-9);
+    CHECK(min_gap >= s.tube.object_margin - 0.02);  // the tube took the body round it
+  } else {
+    CHECK(min_v < 0.1);  // no room: the ego stops, as before
+  }
+}
+
 TEST_CASE("planner: the reference moves around a protruding parked car, smoothly and collision-free") {
   const bool lefthand = GENERATE(true, false);
   CAPTURE(lefthand);
