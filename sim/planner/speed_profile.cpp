@@ -209,16 +209,18 @@ SpeedPlan PlanSpeed(const RoutePath& path, const PathSpeedLimit& limit, const Pl
   // heading. Any other pedestrian whose predicted footprint enters the corridor ahead sets a
   // stop point before it.
   //
-  // Neither holds for a pedestrian walking toward the ego that it can pass beside: its predicted
-  // footprints, over the whole horizon, stay on one side of a lateral position that the rear
-  // axle can reach where the front gets to them (LateralReach) and the body may take there
-  // (ShiftLimits), with the corridor's half-width to spare. The tube (object selector) keeps the
-  // ego clear of it, and the ego passes it at no more than pedestrian_pass_speed. SUMO's
-  // pedestrians on a carriageway without sidewalk walk along the lane edge and ignore cars:
-  // stopping for one coming head-on only had it walk into the standing ego (city suite,
-  // braunschweig_011).
+  // Neither holds for a pedestrian walking toward the ego (against the path, within 45° of it)
+  // that it can pass beside: its predicted footprints, over the whole horizon, stay on one side
+  // of a lateral position that the rear axle can reach where the front gets to them
+  // (LateralReach) and the body may take there (ShiftLimits), with the corridor's half-width to
+  // spare. The tube (object selector) keeps the ego clear of it, and the ego passes it at no
+  // more than pedestrian_pass_speed. SUMO's pedestrians on a carriageway without sidewalk walk
+  // along the lane edge and ignore cars: stopping for one coming head-on only had it walk into
+  // the standing ego (city suite, braunschweig_011).
   auto passable = [&](size_t i) {
-    if (path.Along(ext[i][0].s_mid(), objects[i].velocity) > -kWalkingAlong) return false;
+    // Toward the ego along the path: against it at ≥ kWalkingAlong and within 45° of it.
+    const double along = path.Along(ext[i][0].s_mid(), objects[i].velocity);
+    if (along > -kWalkingAlong || objects[i].velocity.squaredNorm() > 2.0 * along * along) return false;
     double e_lo = std::numeric_limits<double>::infinity(), e_hi = -e_lo, s_near = e_lo;
     for (const PathExtent& x : ext[i]) {
       if (!x.valid) continue;
