@@ -257,7 +257,9 @@ SpeedPlan PlanSpeed(const RoutePath& path, const PathSpeedLimit& limit, const Pl
       const PathExtent& x = ext[i][k];
       if (!x.valid || x.s_lo > s0 + settings.static_lookahead) continue;
       if (!passed_beside[i]) {
-        if (in_corridor(x, s0, corridor) && x.s_hi >= s0) s_stop = std::min(s_stop, x.s_lo - settings.pedestrian_gap - front);
+        if (in_corridor(x, s0, corridor) && x.s_hi >= s0) {
+          s_stop = std::min(s_stop, x.s_lo - settings.pedestrian_gap - front);
+        }
         continue;
       }
       // Passed beside: slow from where the front reaches it till the body is past, while it is
