@@ -59,6 +59,8 @@ class SumoEgo {
   /// After a SUMO step: follows where SUMO has the ego (moves the window on at the next edge, gives
   /// it again after SUMO replaced it, notes a step off the network).
   void Follow();
+  /// The last step (Follow) left the ego off the network (no lane in SUMO).
+  bool off_network() const { return off_; }
 
  private:
   std::vector<std::string> planned_;

@@ -186,7 +186,7 @@ SumoWorld::SumoWorld(const Scenario& scenario, unsigned seed, const EgoFootprint
   m.sumo_ego->Move(m.commanded, m.commanded_speed, ego, settings.perception_range);
   m.StepSumo();
   m.sumo_ego->Follow();
-  if (libsumo::Vehicle::getLaneID(kEgoId).empty()) {
+  if (m.sumo_ego->off_network()) {
     placement.Fail("ego.start_offset", fmt::format("the ego starts off the network at ({:.2f}, {:.2f})",
                                                    m.start.state(kX), m.start.state(kY)));
   }
@@ -264,7 +264,7 @@ std::string SumoWorld::EgoLane() const {
   return libsumo::Vehicle::getLaneID(kEgoId);
 }
 
-bool SumoWorld::EgoOnNetwork() const { return !EgoLane().empty(); }
+bool SumoWorld::EgoOnNetwork() const { return !impl_->ego_gone && !impl_->sumo_ego->off_network(); }
 
 char SumoWorld::LinkSignal(const std::string& internal_lane) const {
   Impl& m = *impl_;
