@@ -85,7 +85,7 @@ void CheckLaneChange(const std::string& name, const std::string& start_lane, con
 }  // namespace
 
 TEST_CASE("closed loop: a lane change for a turn on Braunschweig (one lane)", "[closed_loop]") {
-  CheckLaneChange("braunschweig_lane_change", "23209601#1_0", "23209601#2_1", "-8034799#6");
+  CheckLaneChange("braunschweig_lane_change", "23209601#1_1", "23209601#2_2", "-8034799#6");  // lane 0: sidewalk
 }
 
 TEST_CASE("closed loop: a lane change for a turn on Acosta (two lanes at once)", "[closed_loop]") {
