@@ -94,12 +94,33 @@ ObjectGap ComputeGap(const ReferencePose& ref, const EgoFootprint& ego, const Or
   return gap;
 }
 
+double BoxDistance(const OrientedBox& a, const OrientedBox& b) {
+  if (BoxesIntersect(a, b)) return 0.0;
+  // Disjoint convex polygons: the nearest points include a corner of one of them.
+  const auto ca = BoxCorners(a), cb = BoxCorners(b);
+  auto to_edges = [](const Eigen::Vector2d& p, const std::array<Eigen::Vector2d, 4>& poly) {
+    double d = INFINITY;
+    for (int i = 0; i < 4; ++i) {
+      const Eigen::Vector2d q = poly[i], e = poly[(i + 1) % 4] - q;
+      const double len2 = e.squaredNorm();
+      const double t = len2 > 0.0 ? std::clamp((p - q).dot(e) / len2, 0.0, 1.0) : 0.0;
+      d = std::min(d, (p - q - t * e).norm());
+    }
+    return d;
+  };
+  double d = INFINITY;
+  for (const Eigen::Vector2d& p : ca) d = std::min(d, to_edges(p, cb));
+  for (const Eigen::Vector2d& p : cb) d = std::min(d, to_edges(p, ca));
+  return d;
+}
+
 BoxSeparation Separation(const OrientedBox& a, const OrientedBox& b) {
   const BoxExtent e = ExtentInFrame(b, a.x, a.y, a.heading);
   BoxSeparation out;
   const double hl = 0.5 * a.length, hw = 0.5 * a.width;
   out.longitudinal_overlap = e.lon_max >= -hl && e.lon_min <= hl;
   out.lateral = std::max({0.0, e.lat_min - hw, -hw - e.lat_max});
+  if (out.lateral == 0.0 && out.longitudinal_overlap) out.lateral = BoxDistance(a, b);
   return out;
 }
 

@@ -65,8 +65,13 @@ struct ObjectGap {
 /// (longitudinal along θ̄, lateral to its left) over the object's corners.
 ObjectGap ComputeGap(const ReferencePose& ref, const EgoFootprint& ego, const OrientedBox& object);
 
-/// Lateral gap between two boxes in the axes of `a` (0 when their lateral extents overlap), and
-/// whether they overlap longitudinally in those axes. Used to measure passing clearance.
+/// The distance between two rectangles [m]: 0 when they intersect (touching counts).
+double BoxDistance(const OrientedBox& a, const OrientedBox& b);
+
+/// Lateral gap between two boxes in the axes of `a`, and whether they overlap longitudinally in
+/// those axes. Used to measure passing clearance. Where their lateral extents overlap but the
+/// boxes do not touch (b turned across a corner of a), the gap is BoxDistance instead, so that
+/// 0 means touching.
 struct BoxSeparation {
   double lateral = 0.0;
   bool longitudinal_overlap = false;

@@ -84,5 +84,15 @@ TEST_CASE("Passing separation between two boxes") {
   CHECK(beside.lateral == Approx(1.0));
   CHECK_FALSE(Separation(ego, Box(10.0, 2.5, 0.0, 1.0, 1.0)).longitudinal_overlap);
   CHECK(Separation(ego, Box(1.0, 0.5, 0.0, 1.0, 1.0)).lateral == 0.0);  // overlapping
+  // A 1 m square turned 45° off the ego's front-left corner (3, 1), its centre 0.6 m
+  // further along both axes: its extents overlap the ego's both ways (half-diagonal 0.707), but
+  // it does not touch: the gap is the distance, 0.6·√2 − 0.5 (corner to the square's near edge).
+  const OrientedBox turned = Box(3.0 + 0.6, 1.0 + 0.6, M_PI / 4, 1.0, 1.0);
+  const BoxSeparation corner = Separation(ego, turned);
+  CHECK(corner.longitudinal_overlap);
+  CHECK(corner.lateral == Approx(0.6 * std::sqrt(2.0) - 0.5).margin(1e-9));
+  CHECK(BoxDistance(ego, turned) == Approx(0.6 * std::sqrt(2.0) - 0.5).margin(1e-9));
+  CHECK(BoxDistance(ego, Box(1.0, 0.5, 0.0, 1.0, 1.0)) == 0.0);
+  CHECK(BoxDistance(ego, Box(1.0, 2.5, 0.0, 1.0, 1.0)) == Approx(1.0));
 }
 
