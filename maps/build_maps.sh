@@ -39,16 +39,18 @@ build grid --node-files grid.nod.xml --edge-files grid.edg.xml --crossings.guess
 ACOSTA=$SUMO_HOME/tools/sumolib/scenario/scenarios/RealWorld/acosta/acosta_buslanes.net.xml
 BS=$SUMO_HOME/tools/game/bs3d/bs.net.xml
 REAL="--offset.disable-normalization --no-warnings --ignore-errors.edge-type"
-real() {  # real NAME SOURCE-NET [--lefthand] [NETCONVERT-ARGS...]
+real() {  # real NAME SOURCE-NET [--lefthand [--node-patch FILE]] [NETCONVERT-ARGS...]
   name=$1; src=$2; shift 2
   tmp="$OUT/.$name.net.xml.tmp"
   if [ "${1:-}" = --lefthand ]; then
     shift
+    patch=""
+    if [ "${1:-}" = --node-patch ]; then patch=",$SRC/$2"; shift 2; fi
     plain="$OUT/.$name.plain"
     netconvert --sumo-net-file "$src" $REAL --plain-output-prefix "$plain" >/dev/null
     types=""
     [ -f "$plain.typ.xml" ] && types="--type-files $plain.typ.xml"
-    netconvert --node-files "$plain.nod.xml" --edge-files "$plain.edg.xml" $types \
+    netconvert --node-files "$plain.nod.xml$patch" --edge-files "$plain.edg.xml" $types \
       --lefthand $REAL "$@" --output-file "$tmp" >/dev/null
     rm -f "$plain".*.xml
   else
@@ -65,4 +67,10 @@ real acosta_lefthand "$ACOSTA" --lefthand
 # sidewalks guessed crossings and walking areas.
 BS_WALK="--sidewalks.guess.from-permissions --crossings.guess"
 real braunschweig "$BS" $BS_WALK
-real braunschweig_lefthand "$BS" --lefthand $BS_WALK
+# The left-hand rebuild keeps the edges' shapes, which end at the right-hand junctions' borders.
+# At one cluster of four traffic-light nodes that left the junction too small for the mirrored
+# lanes: its three right turns from the off-side lane looped back across the kerb lane (the
+# internal lanes left their approach up to 176 degrees off it), and cars turning there swept
+# through the ego beside them. A 15 m corner radius for that node (instead of 4 m) cuts the
+# approaches back so that every turn leaves forward (CTest `maps_turns_forward`).
+real braunschweig_lefthand "$BS" --lefthand --node-patch braunschweig_lefthand.patch.nod.xml $BS_WALK

@@ -32,14 +32,17 @@ void SumoEgo::Follow() {
   off_ = libsumo::Vehicle::getLaneID(kEgoId).empty();  // off the network (the road id stays the last edge's)
   if (off_) return;
   const std::string road = libsumo::Vehicle::getRoadID(kEgoId);
-  if (road[0] == ':') return;
+  // Mapped onto any lane (keepRoute 2), SUMO replaces the route by the connection of the lane it
+  // took, also inside a junction or while the ego stays on a route edge (another turn, the
+  // turnaround): route-bound matching along that route would leave the ego off the network.
+  if (libsumo::Vehicle::getRoute(kEgoId) != Window()) replaced_ = true;
+  if (road[0] == ':') return;  // the window is given again on the next normal edge
   if (index_ + 1 < planned_.size() && road == planned_[index_ + 1]) {
     ++index_;
   } else if (road == planned_[index_] || (index_ > 0 && road == planned_[index_ - 1])) {
     if (!replaced_) return;
   } else {
-    replaced_ = true;  // on an edge off the route (the oncoming lane): SUMO's route is that edge now
-    return;
+    return;  // on an edge off the route (the oncoming lane): SUMO's route is that edge now
   }
   replaced_ = false;
   // A route of its own, not setRoute: setRoute keeps every edge passed in front of the new ones.

@@ -214,6 +214,36 @@ TEST_CASE("sumo_world: a front past SUMO's limit of its lane is placed at that l
   CHECK(p.y - centre.y() == Approx(limit - 0.05).margin(1e-6));
 }
 
+TEST_CASE("sumo_world: SUMO gets the ego's route back after mapping it onto another turn") {
+  // Far off its lane in a junction the ego is mapped onto any lane (moveToXY keepRoute 2); SUMO
+  // then takes the nearest connection's lane and replaces the route by that turn. Back on a route
+  // edge, SUMO must get the planned route again: route-bound matching along the turn would leave
+  // the ego off the network at the junction (city suite, braunschweig_lefthand_005 with biasing).
+  const Scenario s = ParseScenario("version: 1\nmap: ../maps/grid.net.xml\nduration: 5\n"
+                                   "ego: {route: [A1B1, B1C1], start_pos: 80, start_speed: 0}\n",
+                                   kDir + "/test_world.yaml");
+  SumoWorld world(s, 1, EgoFootprint{});
+  const EgoFootprint ego;
+  const std::vector<std::string> planned = {"A1B1", "B1C1"};
+  State on_lane = world.ego_start();
+  world.CommandEgo(on_lane, 0.0);
+  world.Step();
+  REQUIRE(libsumo::Vehicle::getRoute("ego") == planned);
+  // Front 3 m into junction B1 and 2.2 m right of the straight lane, toward the right turn.
+  State off = on_lane;
+  off(kX) = 116.0 - ego.front();
+  off(kY) = on_lane(kY) - 2.2;
+  off(kTheta) = -0.3;
+  world.HintEgoLane("A1B1_2");
+  world.CommandEgo(off, 0.0);
+  world.Step();
+  CHECK(libsumo::Vehicle::getRoute("ego") != planned);  // SUMO's turn, not the ego's
+  world.CommandEgo(on_lane, 0.0);
+  world.Step();
+  CHECK(world.EgoLane() == "A1B1_2");
+  CHECK(libsumo::Vehicle::getRoute("ego") == planned);
+}
+
 TEST_CASE("sumo_world: other agents see the ego: a follower stops behind it") {
   SumoWorld world(Street("agents: [{id: follower, type: car, route: [WM, ME], depart_pos: 0, speed: 10}]\n"),
                   1, EgoFootprint{});
