@@ -33,24 +33,27 @@ build grid --node-files grid.nod.xml --edge-files grid.edg.xml --crossings.guess
 # Real city networks shipped with SUMO (Debian package sumo-tools), for the city suite:
 # Bologna's Acosta (bus lanes, traffic lights, measured demand in its route files) and
 # Braunschweig (an OpenStreetMap import with sidewalks). The right-hand nets are SUMO's own,
-# rewritten by netconvert (same edges, lanes and connections); the left-hand twins are rebuilt
-# from their plain XML with --lefthand and without the original connections and traffic-light
-# programs, so that netconvert lays out lanes, turns and signals for left-hand traffic.
+# rewritten by netconvert (same edges, lanes and connections); the left-hand twins are their
+# mirror images (east and west swapped, maps/mirror_plain.py), rebuilt from plain XML with
+# --lefthand and without the original connections and traffic-light programs, so that netconvert
+# lays out lanes, turns and signals for left-hand traffic. Unmirrored, every edge kept the shape
+# it had for right-hand traffic while its lanes moved to the other side of it: divided roads'
+# carriageways overlapped, turns looped back across the lane beside them, crossing paths ran over
+# stop lines (CTest `maps_geometry` checks the junctions where that caused collisions).
 ACOSTA=$SUMO_HOME/tools/sumolib/scenario/scenarios/RealWorld/acosta/acosta_buslanes.net.xml
 BS=$SUMO_HOME/tools/game/bs3d/bs.net.xml
 REAL="--offset.disable-normalization --no-warnings --ignore-errors.edge-type"
-real() {  # real NAME SOURCE-NET [--lefthand [--node-patch FILE]] [NETCONVERT-ARGS...]
+real() {  # real NAME SOURCE-NET [--lefthand] [NETCONVERT-ARGS...]
   name=$1; src=$2; shift 2
   tmp="$OUT/.$name.net.xml.tmp"
   if [ "${1:-}" = --lefthand ]; then
     shift
-    patch=""
-    if [ "${1:-}" = --node-patch ]; then patch=",$SRC/$2"; shift 2; fi
     plain="$OUT/.$name.plain"
     netconvert --sumo-net-file "$src" $REAL --plain-output-prefix "$plain" >/dev/null
+    python3 "$SRC/mirror_plain.py" "$plain.nod.xml" "$plain.edg.xml"
     types=""
     [ -f "$plain.typ.xml" ] && types="--type-files $plain.typ.xml"
-    netconvert --node-files "$plain.nod.xml$patch" --edge-files "$plain.edg.xml" $types \
+    netconvert --node-files "$plain.nod.xml" --edge-files "$plain.edg.xml" $types \
       --lefthand $REAL "$@" --output-file "$tmp" >/dev/null
     rm -f "$plain".*.xml
   else
@@ -67,10 +70,4 @@ real acosta_lefthand "$ACOSTA" --lefthand
 # sidewalks guessed crossings and walking areas.
 BS_WALK="--sidewalks.guess.from-permissions --crossings.guess"
 real braunschweig "$BS" $BS_WALK
-# The left-hand rebuild keeps the edges' shapes, which end at the right-hand junctions' borders.
-# At one cluster of four traffic-light nodes that left the junction too small for the mirrored
-# lanes: its three right turns from the off-side lane looped back across the kerb lane (the
-# internal lanes left their approach up to 176 degrees off it), and cars turning there swept
-# through the ego beside them. A 15 m corner radius for that node (instead of 4 m) cuts the
-# approaches back so that every turn leaves forward (CTest `maps_turns_forward`).
-real braunschweig_lefthand "$BS" --lefthand --node-patch braunschweig_lefthand.patch.nod.xml $BS_WALK
+real braunschweig_lefthand "$BS" --lefthand $BS_WALK

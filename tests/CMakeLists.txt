@@ -186,9 +186,13 @@ clearance_test_executable(world_tests sumo LIBS clearance_world clearance_result
 add_test(NAME maps_current COMMAND ${CMAKE_COMMAND} -DMAPS=${PROJECT_SOURCE_DIR}/maps
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/maps_current -P ${CMAKE_CURRENT_SOURCE_DIR}/closed_loop/maps_current.cmake)
 set_tests_properties(maps_current PROPERTIES LABELS sumo)
-# No turn of the Braunschweig nets loops back across the lane beside it (maps/build_maps.sh).
-add_test(NAME maps_turns_forward COMMAND ${CLEARANCE_ORACLE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/closed_loop/maps_turns_forward.py
-  ${PROJECT_SOURCE_DIR}/maps/braunschweig.net.xml ${PROJECT_SOURCE_DIR}/maps/braunschweig_lefthand.net.xml)
+# Junction geometry of the city nets (maps/build_maps.sh): no car turn of the Braunschweig nets
+# loops back, and the two junctions where the unmirrored left-hand rebuilds caused collisions keep
+# crossing paths clear of the stop lines.
+add_test(NAME maps_geometry COMMAND ${CLEARANCE_ORACLE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/closed_loop/maps_geometry.py
+  --turns-forward ${PROJECT_SOURCE_DIR}/maps/braunschweig.net.xml ${PROJECT_SOURCE_DIR}/maps/braunschweig_lefthand.net.xml
+  --stop-lines-clear ${PROJECT_SOURCE_DIR}/maps/braunschweig_lefthand.net.xml cluster_104171179_28142770_28298581_28298587
+  --stop-lines-clear ${PROJECT_SOURCE_DIR}/maps/acosta_lefthand.net.xml 27)
 
 # Closed-loop regression: every scenario end to end with biasing off and on (tens of seconds).
 clearance_test_executable(closed_loop_tests closed_loop TIMEOUT 600 LIBS clearance_world clearance_results SOURCES

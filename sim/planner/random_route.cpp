@@ -108,6 +108,7 @@ std::vector<std::string> RandomRoute(const RoadModel& road, const RandomRouteReq
       const Polyline& sh = it->second.shape;
       EdgeInfo e;
       e.length = PolylineLength(sh);
+      if (e.length < req.min_edge) break;
       e.start = sh.front();
       e.end = sh.back();
       const Point a = sh[1] - sh[0], b = sh[sh.size() - 1] - sh[sh.size() - 2];

@@ -2,8 +2,8 @@
 // A random route for the ego (scenario key ego.random_route): from a seed, a walk over the car
 // network that starts on a long enough edge, takes at each junction one of the edges a car lane
 // leads to (uniformly, never back the way it came — no U-turns — and never onto an edge it has
-// already driven, nor through a junction whose path turns tighter than `min_turn_radius`
-// anywhere), and stops once it is at least `length` long; a walk that runs into a dead end, or
+// already driven, nor onto an edge shorter than `min_edge`, nor through a junction whose path
+// turns tighter than `min_turn_radius` anywhere), and stops once it is at least `length` long; a walk that runs into a dead end, or
 // whose lane changes the lane plan cannot fit (lane_chain.h), is thrown away and the next one
 // drawn. Deterministic: edges in id order, draws from DeterministicRng.
 
@@ -28,6 +28,8 @@ struct RandomRouteRequest {
   /// lanes included), over `turn_window`. 0: any turn.
   double min_turn_radius = 0.0;
   double turn_window = 4.0;  ///< [m]; the planner's smoothing_length
+  /// Edges whose car lanes are shorter than this are not driven [m] (0: any).
+  double min_edge = 0.0;
 };
 
 /// The route's edges. InputError "ego.random_route: no route of at least L m found ..." when

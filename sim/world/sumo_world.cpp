@@ -25,6 +25,7 @@ namespace clearance::sim {
 
 // Generated routes turn only where the car's curvature bound leaves this margin (RandomRoute).
 constexpr double kTurnRadiusMargin = 1.25;
+constexpr double kMinRouteEdge = 1.0;  ///< shortest edge a generated ego route drives [m]
 // With a traffic block, how long SUMO may retry inserting the ego when its start is taken [s].
 constexpr double kEgoDepartureWait = 30.0;
 
@@ -129,6 +130,11 @@ SumoWorld::SumoWorld(const Scenario& scenario, unsigned seed, const EgoFootprint
     const double kappa = std::min(scenario.controller.vehicle.kappa_max, -scenario.controller.vehicle.kappa_min);
     if (kappa > 0.0) request.min_turn_radius = kTurnRadiusMargin / kappa;
     request.turn_window = std::max(scenario.planner.path.smoothing_length, 2.0 * scenario.planner.path.spacing);
+    // Not through OSM's sub-metre edges between two junctions: with the ego's body across the
+    // junction lanes on both sides of such an edge, SUMO 1.15 aborted on an assertion
+    // (MSVehicle::getBackPositionOnLane) while planning an oncoming vehicle's move (city suite,
+    // mirrored braunschweig_lefthand_002 at -38167738#6, 0.2 m).
+    request.min_edge = kMinRouteEdge;
     try {
       m.scenario.ego.route = RandomRoute(m.network.road, request);
     } catch (const InputError& e) {

@@ -117,14 +117,18 @@ TEST_CASE("closed loop: with SUMO traffic the ego departs once its taken start i
 }
 
 TEST_CASE("closed loop: the ego waits out a long red light, and SUMO does not teleport it", "[closed_loop]") {
-  // City-suite drive acosta_005: the ego reaches light 210 just after its link turned red (a
+  // A city-suite drive (acosta_005): the ego reaches light 210 just after its link turned red (a
   // 160 s cycle, 115 s red for that link) and stops at the line. The city bases let SUMO
   // teleport vehicles stuck for 60 s; the ego's vehicle type opts out (sumo_ego.h), so the run
   // goes on instead of ending in "the ego has left the simulation".
   const std::string cache = (std::filesystem::temp_directory_path() / "clearance-test-cache").string();
   setenv("CLEARANCE_CACHE_DIR", cache.c_str(), 1);
   Scenario s = LoadScenarioFile(CLEARANCE_SOURCE_DIR "/scenarios/city_acosta.yaml");
-  s.seed = 679049;  // `clearance suite scenarios/city_suite.yaml --list`: acosta_005
+  s.seed = 679049;  // `clearance suite scenarios/city_suite.yaml --list`: acosta_005's demand
+  // The route acosta_005 drew before generated routes skipped sub-metre edges (kMinRouteEdge).
+  s.ego.random_route.length = 0.0;
+  s.ego.route = {"194", "91", "186", "109[0]", "109[1][0]+20003", "109[1][1]", "116",
+                 "46", "201", "201c", "204a[0]", "124", "114"};
   s.controller.biasing.enabled = false;
   REQUIRE(s.traffic.time_to_teleport == 60.0);
   const ClosedLoopOptions options;

@@ -37,6 +37,17 @@ TEST_CASE("random route: none long enough is an input error naming ego.random_ro
   CHECK_THROWS_WITH(RandomRoute(road, request), Catch::Contains("ego.random_route: no edge of at least 60 m"));
 }
 
+TEST_CASE("random route: no edge shorter than min_edge is driven", "[unit]") {
+  const RoadModel road = TwoLaneApproach();  // E1 then E2, 50 m each
+  RandomRouteRequest request;
+  request.length = 80.0;
+  request.attempts = 20;
+  request.min_edge = 49.0;
+  CHECK(RandomRoute(road, request) == std::vector<std::string>{"E1", "E2"});
+  request.min_edge = 51.0;  // E2 too short to drive onto, E1 too short to start on
+  CHECK_THROWS_WITH(RandomRoute(road, request), Catch::Contains("ego.random_route: no "));
+}
+
 TEST_CASE("random route: no turn through a junction tighter than min_turn_radius", "[unit]") {
   // An L: 50 m, a quarter-circle junction lane of the given radius, 80 m.
   RandomRouteRequest request;
