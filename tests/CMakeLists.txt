@@ -193,6 +193,7 @@ add_test(NAME maps_geometry COMMAND ${CLEARANCE_ORACLE_PYTHON} ${CMAKE_CURRENT_S
   --turns-forward ${PROJECT_SOURCE_DIR}/maps/braunschweig.net.xml ${PROJECT_SOURCE_DIR}/maps/braunschweig_lefthand.net.xml
   --stop-lines-clear ${PROJECT_SOURCE_DIR}/maps/braunschweig_lefthand.net.xml cluster_104171179_28142770_28298581_28298587
   --stop-lines-clear ${PROJECT_SOURCE_DIR}/maps/acosta_lefthand.net.xml 27)
+set_tests_properties(maps_geometry PROPERTIES LABELS sumo)
 
 # Closed-loop regression: every scenario end to end with biasing off and on (tens of seconds).
 clearance_test_executable(closed_loop_tests closed_loop TIMEOUT 600 LIBS clearance_world clearance_results SOURCES

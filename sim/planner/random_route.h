@@ -3,9 +3,10 @@
 // network that starts on a long enough edge, takes at each junction one of the edges a car lane
 // leads to (uniformly, never back the way it came — no U-turns — and never onto an edge it has
 // already driven, nor onto an edge shorter than `min_edge`, nor through a junction whose path
-// turns tighter than `min_turn_radius` anywhere), and stops once it is at least `length` long; a walk that runs into a dead end, or
-// whose lane changes the lane plan cannot fit (lane_chain.h), is thrown away and the next one
-// drawn. Deterministic: edges in id order, draws from DeterministicRng.
+// turns tighter than `min_turn_radius` anywhere), and stops once it is at least `length` long;
+// a walk that runs into a dead end, or whose lane changes the lane plan cannot fit
+// (lane_chain.h), is thrown away and the next one drawn. Deterministic: edges in id order,
+// draws from DeterministicRng.
 
 #include <cstdint>
 #include <string>

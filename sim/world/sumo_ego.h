@@ -43,11 +43,12 @@ struct EgoStart {
 /// that at every later junction its foes no longer saw it coming. With the front off the planner's
 /// lane (overtaking through the oncoming lane) any lane is allowed, the planner's lane as the hint,
 /// so that the ego is on the oncoming lane in SUMO; SUMO then replaces its route by that edge, and
-/// the window is given again once the ego is back on its route (or whenever SUMO's route is not
-/// the window: a step mapped onto any lane may replace it while the ego stays on a route edge). SUMO keeps a vehicle on a lane only
-/// while its front is within half the lane's width plus half its own of the centreline; after a
-/// step that left the ego off the network that way (its nose past the kerb at a tight corner), its
-/// front is held at that limit off the planner's lane.
+/// the window is given again once the ego is back on its route (also when SUMO replaced it while
+/// the ego stayed on a route edge or in a junction: SUMO's route is compared with the window after
+/// every step). SUMO keeps a vehicle on a lane only while its front is within half the lane's
+/// width plus half its own of the centreline; after a step that left the ego off the network that
+/// way (its nose past the kerb at a tight corner), its front is held at that limit off the
+/// planner's lane.
 class SumoEgo {
  public:
   explicit SumoEgo(std::vector<std::string> planned) : planned_(std::move(planned)) {}
