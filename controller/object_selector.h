@@ -18,6 +18,10 @@ struct PredictedObject {
   std::string id;
   ObjectClass object_class = ObjectClass::kCar;
   std::vector<OrientedBox> footprints;  ///< N+1 entries, stage k at time k·Ts
+  /// False for a road user that follows the ego in its lane: keeping clear is the follower's job,
+  /// and no lateral move gets the ego out of the way of one driving up behind it (BuildTube
+  /// then skips it; the selection for biasing still sees it).
+  bool cuts_tube = true;
 };
 
 /// f_s parameters per class and the longitudinal safety function.

@@ -102,7 +102,9 @@ std::vector<TubeBounds> BuildTube(const std::vector<ReferencePose>& refs, const 
     const double map_min = e_min, map_max = e_max;
 
     // 3. objects.
-    for (const BoxExtent& e : extents) {
+    for (size_t i = 0; i < objects.size(); ++i) {
+      const BoxExtent& e = extents[i];
+      if (!objects[i].cuts_tube) continue;
       if (e.lon_max < -ego.rear_overhang - m || e.lon_min > ego.front() + m) continue;
       if (0.5 * (e.lat_min + e.lat_max) >= 0.0) {
         e_max = std::min(e_max, e.lat_min - m - hw);

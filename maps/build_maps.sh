@@ -43,13 +43,15 @@ build grid --node-files grid.nod.xml --edge-files grid.edg.xml --crossings.guess
 ACOSTA=$SUMO_HOME/tools/sumolib/scenario/scenarios/RealWorld/acosta/acosta_buslanes.net.xml
 BS=$SUMO_HOME/tools/game/bs3d/bs.net.xml
 REAL="--offset.disable-normalization --no-warnings --ignore-errors.edge-type"
-real() {  # real NAME SOURCE-NET [--lefthand] [NETCONVERT-ARGS...]
-  name=$1; src=$2; shift 2
+real() {  # real NAME SOURCE-NET FIX-EDGES|- [--lefthand] [NETCONVERT-ARGS...]
+  name=$1; src=$2; fix=""
+  [ "$3" != - ] && fix="--edge-files $SRC/$3"
+  shift 3
   tmp="$OUT/.$name.net.xml.tmp"
   if [ "${1:-}" = --lefthand ]; then
     shift
     plain="$OUT/.$name.plain"
-    netconvert --sumo-net-file "$src" $REAL --plain-output-prefix "$plain" >/dev/null
+    netconvert --sumo-net-file "$src" $fix $REAL --plain-output-prefix "$plain" >/dev/null
     python3 "$SRC/mirror_plain.py" "$plain.nod.xml" "$plain.edg.xml"
     types=""
     [ -f "$plain.typ.xml" ] && types="--type-files $plain.typ.xml"
@@ -57,17 +59,18 @@ real() {  # real NAME SOURCE-NET [--lefthand] [NETCONVERT-ARGS...]
       --lefthand $REAL "$@" --output-file "$tmp" >/dev/null
     rm -f "$plain".*.xml
   else
-    netconvert --sumo-net-file "$src" $REAL "$@" --output-file "$tmp" >/dev/null
+    netconvert --sumo-net-file "$src" $fix $REAL "$@" --output-file "$tmp" >/dev/null
   fi
   sed '/^<!-- generated on/,/^-->/d' "$tmp" > "$OUT/$name.net.xml"
   rm -f "$tmp"
 }
-real acosta "$ACOSTA"
-real acosta_lefthand "$ACOSTA" --lefthand
+# FIX-EDGES: attribute changes to the source's edges (acosta_fix.edg.xml says why).
+real acosta "$ACOSTA" acosta_fix.edg.xml
+real acosta_lefthand "$ACOSTA" acosta_fix.edg.xml --lefthand
 # Braunschweig's import has sidewalks on 120 of its 452 edges; on 174 others pedestrians may
 # walk on the car lanes, where SUMO's pedestrians keep to the lane edge and ignore cars. Those get
 # a guessed sidewalk (and the car lanes lose the pedestrian permission), junctions with
 # sidewalks guessed crossings and walking areas.
 BS_WALK="--sidewalks.guess.from-permissions --crossings.guess"
-real braunschweig "$BS" $BS_WALK
-real braunschweig_lefthand "$BS" --lefthand $BS_WALK
+real braunschweig "$BS" - $BS_WALK
+real braunschweig_lefthand "$BS" - --lefthand $BS_WALK

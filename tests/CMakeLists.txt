@@ -192,7 +192,9 @@ set_tests_properties(maps_current PROPERTIES LABELS sumo)
 add_test(NAME maps_geometry COMMAND ${CLEARANCE_ORACLE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/closed_loop/maps_geometry.py
   --turns-forward ${PROJECT_SOURCE_DIR}/maps/braunschweig.net.xml ${PROJECT_SOURCE_DIR}/maps/braunschweig_lefthand.net.xml
   --stop-lines-clear ${PROJECT_SOURCE_DIR}/maps/braunschweig_lefthand.net.xml cluster_104171179_28142770_28298581_28298587
-  --stop-lines-clear ${PROJECT_SOURCE_DIR}/maps/acosta_lefthand.net.xml 27)
+  --stop-lines-clear ${PROJECT_SOURCE_DIR}/maps/acosta_lefthand.net.xml 27
+  --opposing-apart ${PROJECT_SOURCE_DIR}/maps/acosta.net.xml ${PROJECT_SOURCE_DIR}/maps/acosta_lefthand.net.xml
+    ${PROJECT_SOURCE_DIR}/maps/braunschweig.net.xml ${PROJECT_SOURCE_DIR}/maps/braunschweig_lefthand.net.xml)
 set_tests_properties(maps_geometry PROPERTIES LABELS sumo)
 
 # Closed-loop regression: every scenario end to end with biasing off and on (tens of seconds).

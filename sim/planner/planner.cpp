@@ -32,6 +32,21 @@ void ValidateInput(const PlannerInput& in) {
   }
 }
 
+// Road users behind the ego's rear, in line with its body and moving its way, do not cut the
+// tube (PredictedObject::cuts_tube): at constant velocity a follower is predicted into the ego
+// whenever the ego brakes, and the cut then collapses the tube to one side of the lane or the
+// other from step to step (the ego, braking to a stop, swung 0.26 m off its lane and 21° round).
+void MarkFollowers(const RoutePath& path, const std::vector<std::vector<PathExtent>>& extents,
+                   const std::vector<ObservedObject>& objects, const EgoFootprint& ego, double s0, double e0,
+                   std::vector<PredictedObject>& predicted) {
+  const double hw = 0.5 * ego.width;
+  for (size_t i = 0; i < predicted.size(); ++i) {
+    const PathExtent& x = extents[i][0];
+    predicted[i].cuts_tube = !(x.valid && x.s_hi < s0 - ego.rear_overhang && x.e_lo < e0 + hw &&
+                               x.e_hi > e0 - hw && path.Along(x.s_mid(), objects[i].velocity) > 0.0);
+  }
+}
+
 }  // namespace
 
 void PlannerSettings::Validate(const std::string& where) const {
@@ -100,11 +115,12 @@ struct Planner::Impl {
     const double v_max = std::max({settings.target_speed, in.speed}) + settings.max_accel * N * Ts;
     const double horizon_reach = v_max * N * Ts;
 
-    const std::vector<PredictedObject> predicted = PredictConstantVelocity(in.objects, horizon);
+    std::vector<PredictedObject> predicted = PredictConstantVelocity(in.objects, horizon);
+    const Point ego_point(in.ego(kX), in.ego(kY));
     const double win_lo = s0 - 30.0;
     const double win_hi = s0 + std::max(horizon_reach, settings.static_lookahead) + 30.0;
-    const auto extents = ObjectExtents(path, predicted, Point(in.ego(kX), in.ego(kY)), win_hi - s0 + 50.0, win_lo,
-                                       win_hi);
+    const auto extents = ObjectExtents(path, predicted, ego_point, win_hi - s0 + 50.0, win_lo, win_hi);
+    MarkFollowers(path, extents, in.objects, ego, s0, path.Lateral(ego_point, s0), predicted);
     const double cruise = std::min(settings.target_speed, path.PieceAt(s0).speed_limit);
     const OvertakeManoeuvre passing =
         overtake.Update(path, settings, ego, kerb_sign, in.objects, extents, s0, cruise);

@@ -138,6 +138,31 @@ TEST_CASE("tube: never inverted when objects leave no room") {
   CHECK(t2[0].collapsed);
 }
 
+TEST_CASE("tube: an object marked cuts_tube = false cuts nothing, and is still seen in the reach strip") {
+  // A car driving up behind the ego along the reference, predicted into its body from stage 11
+  // on (its front, 4 m behind the reference point at stage 0, gains 6 m/s on the ego's rear
+  // at −0.658 with the 0.3 m margin).
+  PredictedObject follower;
+  follower.id = "follower";
+  for (int k = 0; k <= kN; ++k) follower.footprints.push_back({-6.0 + 14.0 * 0.05 * k, 0.05, 0.0, 4.0, 1.8});
+  auto tube = BuildTube(Refs(), Roads(), kEgo, {follower}, TubeSettings{});
+  CHECK_FALSE(tube[10].collapsed);
+  CHECK(tube[20].collapsed);  // cut on its left (centre at +0.05): e_max far right of e_min
+  CHECK(tube[20].e_max == Approx(-2.1 + 0.865).margin(1e-12));
+  follower.cuts_tube = false;
+  tube = BuildTube(Refs(), Roads(), kEgo, {follower}, TubeSettings{});
+  for (const TubeBounds& t : tube) {
+    CHECK_FALSE(t.collapsed);
+    CHECK(t.e_max == Approx(0.735).margin(1e-12));
+    CHECK(t.e_min == Approx(-1.235).margin(1e-12));
+  }
+  // In the neighbouring lane it still withdraws the reach there.
+  PredictedObject beside = Still("beside", 2.0, -3.2);
+  beside.cuts_tube = false;
+  tube = BuildTube(Refs(), Roads(), kEgo, {beside}, TubeSettings{});
+  CHECK(tube[0].e_min == Approx(-1.6 + 0.865).margin(1e-12));
+}
+
 TEST_CASE("tube: bad input is an InputError naming the field") {
   TubeSettings s;
   s.object_margin = -0.1;

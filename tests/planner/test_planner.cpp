@@ -421,6 +421,35 @@ TEST_CASE("planner: no room beside an object gives a collapsed, never inverted, 
   CHECK(out.stages[0].e_lat_min == Approx(out.stages[0].e_lat_max).margin(1e-12));
 }
 
+TEST_CASE("planner: a car driving up behind the ego in its lane does not cut the tube; one passing beside does") {
+  const bool lefthand = GENERATE(true, false);
+  CAPTURE(lefthand);
+  const RoadModel road = StraightStreet(lefthand, 200.0);
+  const double k = road.kerb_sign();
+  // Ego at 8 m/s, rear bumper at 49.342; a car 9 m behind at 16 m/s, predicted into the ego's
+  // body from stage 23 on. In line with the ego (0.05 m toward the kerb) it is the follower's
+  // job to keep clear: without the rule its cut collapsed the tube to the lane's edge.
+  const auto behind = [&](double y) {
+    return MovingObject("car", ObjectClass::kCar, {38.0, k * (1.6 + y), 0.0, 4.5, 1.8}, Point(16.0, 0.0));
+  };
+  Planner planner(road, {"AB"}, PlannerSettings{}, kEgo, kHorizon);
+  PlannerOutput out = planner.Plan(At(50.0, k * 1.6, 0.0, 8.0, {behind(0.05)}));
+  CheckTubeOrdered(out);
+  CHECK_FALSE(out.tube_collapsed);
+  for (int i = 0; i <= kHorizon.N; ++i) {
+    CAPTURE(i);
+    CHECK(KerbBound(out.stages[i], k) == Approx(1.6 - kHw).margin(1e-9));
+    CHECK(CentreBound(out.stages[i], k) == Approx(1.6 + 0.5 - kHw).margin(1e-9));
+  }
+  // 1.9 m toward the centre line its near edge passes 1.0 m from the ego's centre: that one
+  // cuts once alongside (1.0 − 0.3 − 0.865), and not before (where it only withdraws the reach).
+  Planner planner2(road, {"AB"}, PlannerSettings{}, kEgo, kHorizon);
+  out = planner2.Plan(At(50.0, k * 1.6, 0.0, 8.0, {behind(-1.9)}));
+  CheckTubeOrdered(out);
+  CHECK(CentreBound(out.stages[0], k) == Approx(1.6 - kHw).margin(1e-9));
+  CHECK(CentreBound(out.stages[40], k) == Approx(1.0 - 0.3 - kHw).margin(1e-9));
+}
+
 TEST_CASE("planner: bad input is an InputError naming the field") {
   const RoadModel road = StraightStreet(true);
   const PlannerSettings ok;
