@@ -27,6 +27,14 @@ namespace fs = std::filesystem;
 
 constexpr const char* kCaptureFile = "sumo_stderr.log";
 
+// SUMO's lateral dynamics (--lanechange.duration): without them every vehicle is on one lane
+// only, and the ego across two lanes (halfway through a lane change, moving around a parked
+// car) was invisible to the followers in the other one, which drove into it (city suite,
+// braunschweig 001, 002, 010). With them a vehicle reaching over its lane's edge (moveToXY
+// keeps the ego's lateral offset) also occupies the lane beside it. SUMO's own lane changes then
+// take this long instead of one step.
+constexpr const char* kLaneChangeDuration = "1";  // s
+
 std::atomic<bool> gui_left_open{false};
 
 // The lines of `text` joined by "; ", each without SUMO's "Error: " / "Warning: " prefix.
@@ -85,7 +93,8 @@ std::vector<std::string> SumoSession::Options(const std::string& map, unsigned s
                                 "--error-log", (fs::path(dir_) / "sumo_errors.log").string(),
                                 "--pedestrian.model", st.pedestrian_model,
                                 "--collision.action", "warn",
-                                "--collision.check-junctions", "true"};
+                                "--collision.check-junctions", "true",
+                                "--lanechange.duration", kLaneChangeDuration};
   // Never teleport, unless `extra` says otherwise (traffic.time_to_teleport).
   if (std::find(extra.begin(), extra.end(), "--time-to-teleport") == extra.end()) {
     o.insert(o.end(), {"--time-to-teleport", "-1"});

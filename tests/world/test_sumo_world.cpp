@@ -3,8 +3,10 @@
 // heading) cross-checked with libsumo, velocities, ego pose round trip, collisions, and the
 // errors for bad scenarios. One SUMO at a time: every test builds and drops its world.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -14,6 +16,7 @@
 #include "errors.h"
 #include "angles.h"
 #include "scenario_yaml.h"
+#include "scratch_files.h"
 #include "sumo_angles.h"
 #include "sumo_world.h"
 
@@ -257,6 +260,48 @@ TEST_CASE("sumo_world: other agents see the ego: a follower stops behind it") {
   const libsumo::TraCIPosition front = libsumo::Vehicle::getPosition("follower");
   CHECK(front.x < s(kX) - ego.rear_overhang);  // behind the ego's rear bumper
   CHECK(front.x > s(kX) - ego.rear_overhang - 10.0);  // and queued up to it, not stuck at its start
+  CHECK(libsumo::Vehicle::getSpeed("follower") < 0.1);
+}
+
+TEST_CASE("sumo_world: an ego across two lanes is seen by the followers in both") {
+  // SUMO keeps a vehicle on one lane; only with lateral dynamics (--lanechange.duration) does
+  // one reaching over its lane's edge also occupy the lane beside it. Without them a car in that
+  // lane drove into the ego standing across the two halfway through a lane change (city suite,
+  // braunschweig 001, 002, 010 on edge 166445412).
+  const std::filesystem::path dir = testing::ScratchDir("world", "two_lanes");
+  std::ofstream(dir / "n.nod.xml") << R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="200" y="0"/></nodes>)";
+  std::ofstream(dir / "n.edg.xml")
+      << R"(<edges><edge id="AB" from="A" to="B" numLanes="2" width="3.2" speed="13.89"/></edges>)";
+  const std::string net = (dir / "n.net.xml").string();
+  const std::string cmd = "cd " + dir.string() +
+                          " && SUMO_HOME=/usr/share/sumo netconvert --node-files n.nod.xml --edge-files n.edg.xml "
+                          "--offset.disable-normalization --no-warnings -o " + net + " > /dev/null 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  const Scenario scenario = ParseScenario("version: 1\nmap: " + net + "\nduration: 20\n"
+                                          "ego: {route: [AB], start_pos: 80, start_speed: 0}\n",
+                                          (dir / "s.yaml").string());
+  SumoWorld world(scenario, 1, EgoFootprint{});
+  const EgoFootprint ego;
+  // Standing on lane 1 in SUMO, 1.5 m off its centre toward lane 0: the body's right side
+  // 0.065 m into the path of a car driving lane 0's centre.
+  const LaneGeometry& lane1 = world.road().lanes.at("AB_1");
+  State s = world.ego_start();
+  s(kY) = lane1.shape.front().y() - 1.5;
+  libsumo::Route::add("follower_route", {"AB"});
+  libsumo::Vehicle::add("follower", "follower_route", "DEFAULT_VEHTYPE", "now", "0", "0", "10");
+  libsumo::Vehicle::setLaneChangeMode("follower", 0);  // stays on lane 0
+  for (int i = 0; i < 400; ++i) {
+    world.HintEgoLane("AB_1");
+    world.CommandEgo(s, 0.0);
+    world.Step();
+  }
+  REQUIRE(world.EgoLane() == "AB_1");
+  const std::vector<std::string> ids = libsumo::Vehicle::getIDList();
+  REQUIRE(std::find(ids.begin(), ids.end(), "follower") != ids.end());  // not driven through and off the end
+  const libsumo::TraCIPosition front = libsumo::Vehicle::getPosition("follower");
+  CHECK(libsumo::Vehicle::getLaneID("follower") == "AB_0");
+  CHECK(front.x < s(kX) - ego.rear_overhang);         // behind the ego's rear bumper
+  CHECK(front.x > s(kX) - ego.rear_overhang - 10.0);  // queued up to it
   CHECK(libsumo::Vehicle::getSpeed("follower") < 0.1);
 }
 
