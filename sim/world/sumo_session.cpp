@@ -94,6 +94,9 @@ std::vector<std::string> SumoSession::Options(const std::string& map, unsigned s
                                 "--pedestrian.model", st.pedestrian_model,
                                 "--collision.action", "warn",
                                 "--collision.check-junctions", "true",
+                                // Only physical contact: by default SUMO reports a follower
+                                // closer than its minGap (2.5 m) to its leader as a collision.
+                                "--collision.mingap-factor", "0",
                                 "--lanechange.duration", kLaneChangeDuration};
   // Never teleport, unless `extra` says otherwise (traffic.time_to_teleport).
   if (std::find(extra.begin(), extra.end(), "--time-to-teleport") == extra.end()) {

@@ -305,6 +305,33 @@ TEST_CASE("sumo_world: an ego across two lanes is seen by the followers in both"
   CHECK(libsumo::Vehicle::getSpeed("follower") < 0.1);
 }
 
+TEST_CASE("sumo_world: SUMO reports contact with the ego, not a gap under its minGap") {
+  // SUMO by default registers a follower closer than its minGap (2.5 m) to its leader as a
+  // collision (city suite, braunschweig_002: the ego 2 m behind a cyclist, footprints 1.8 m
+  // apart, counted as an at-fault collision).
+  SumoWorld world(Street(""), 1, EgoFootprint{});
+  const EgoFootprint ego;
+  libsumo::Route::add("leader_route", {"WM", "ME"});
+  libsumo::Vehicle::add("leader", "leader_route", "DEFAULT_VEHTYPE", "now", "2", "60", "0");
+  libsumo::Vehicle::setSpeedMode("leader", 0);
+  libsumo::Vehicle::setSpeed("leader", 0.0);
+  State s = world.ego_start();
+  world.CommandEgo(s, 0.0);
+  world.Step();
+  const double rear = 60.0 - libsumo::Vehicle::getLength("leader");
+  for (const double gap : {1.0, 0.3}) {
+    CAPTURE(gap);
+    s(kX) = rear - gap - ego.front();
+    world.CommandEgo(s, 0.0);
+    world.Step();
+    CHECK(world.EgoCollisions().empty());
+  }
+  s(kX) = rear + 0.2 - ego.front();  // 0.2 m into its rear
+  world.CommandEgo(s, 0.0);
+  world.Step();
+  CHECK(world.EgoCollisions() == std::vector<std::string>{"leader"});
+}
+
 TEST_CASE("sumo_world: driving into a pedestrian is a collision") {
   SumoWorld world(Street("agents: [{id: ped, type: standing_pedestrian, at: {lane: WM_2, pos: 30}}]\n"),
                   1, EgoFootprint{});
