@@ -8,7 +8,7 @@
 // an earlier run's directory holding nothing but what that run wrote (common/output_dir.h);
 // anything else is refused before the run starts. DIR is assembled as DIR.tmp-XXXXXX and
 // renamed into place only when everything is written; on failure or SIGINT/SIGTERM it is
-// removed, so a DIR that exists is complete. A --record-problems directory left by a failed
+// removed (and by the SIGABRT handler should libsumo abort), so a DIR that exists is complete. A --record-problems directory left by a failed
 // run holds a file INCOMPLETE.
 // The checks in summary.json use the limits of --thresholds (default: checks.h). With
 // --fail-on, a completed run exits 1 when a check of a named group fails (collision, tube,
@@ -27,6 +27,7 @@
 #include "commands.h"
 #include "errors.h"
 #include "files.h"
+#include "interrupt.h"
 #include "output_dir.h"
 #include "metrics.h"
 #include "profile_figure.h"
@@ -60,16 +61,20 @@ std::string GuiScreenshotName(double t) { return fmt::format("gui_{:.2f}s.png", 
 
 namespace {
 
-// Removes the temporary output directory unless released.
+// Removes the temporary output directory unless released (also should SUMO abort the process).
 struct TempDir {
-  fs::path path;
-  bool keep = false;
+  explicit TempDir(fs::path p) : path(std::move(p)) { RemoveOnAbort(path.string()); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
   ~TempDir() {
+    ForgetOnAbort(path.string());
     if (!keep && !path.empty()) {
       std::error_code ec;
       fs::remove_all(path, ec);
     }
   }
+  fs::path path;
+  bool keep = false;
 };
 
 // Moves the complete run from `tmp` to `target`, which CheckOutputTarget allowed: absent, empty,

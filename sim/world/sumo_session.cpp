@@ -69,6 +69,7 @@ SumoSession::SumoSession() {
   std::string tmpl = (fs::temp_directory_path() / "clearance-sumo-XXXXXX").string();
   if (!mkdtemp(tmpl.data())) throw IoError("cannot create a temporary directory for SUMO");
   dir_ = tmpl;
+  RemoveOnAbort(dir_);
 }
 
 SumoSession::~SumoSession() {
@@ -80,6 +81,7 @@ SumoSession::~SumoSession() {
   }
   std::error_code ec;
   fs::remove_all(dir_, ec);
+  ForgetOnAbort(dir_);
 }
 
 std::vector<std::string> SumoSession::Options(const std::string& map, unsigned seed, const SumoWorldSettings& st,
@@ -129,6 +131,7 @@ void SumoSession::Start(const std::vector<std::string>& options, const std::stri
     libsumo::Simulation::start(options);
     running_ = true;
     InstallInterruptHandlers();  // SUMO installs its own SIGINT handler at start: ours wins again
+    InstallAbortHandler();
   } catch (const std::exception& e) {
     std::string detail = EndCapture();
     const std::string logged = Errors();

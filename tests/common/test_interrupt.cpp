@@ -4,6 +4,13 @@
 #include <catch2/catch.hpp>
 
 #include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "scratch_files.h"
 
 #include "interrupt.h"
 
@@ -29,4 +36,26 @@ TEST_CASE("interrupt: SIGTERM is recorded and thrown as exit status 143; the pro
   }
   REQUIRE(raise(SIGINT) == 0);  // the first signal is the one reported
   CHECK(InterruptSignal() == SIGTERM);
+}
+
+TEST_CASE("interrupt: an abort removes the registered unfinished output and still dies of SIGABRT") {
+  const std::filesystem::path dir = testing::ScratchDir("interrupt", "abort");
+  const std::filesystem::path unfinished = dir / "out.tmp-abc123", forgotten = dir / "kept";
+  std::filesystem::create_directories(unfinished / "sub");
+  std::ofstream(unfinished / "sub" / "summary.json") << "{";
+  std::filesystem::create_directories(forgotten);
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {  // the child: what `clearance run` does, then libsumo's failed assertion
+    RemoveOnAbort(unfinished.string());
+    RemoveOnAbort(forgotten.string());
+    ForgetOnAbort(forgotten.string());
+    abort();
+  }
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  CHECK(WIFSIGNALED(status));
+  CHECK(WTERMSIG(status) == SIGABRT);
+  CHECK_FALSE(std::filesystem::exists(unfinished));
+  CHECK(std::filesystem::exists(forgotten));
 }
