@@ -8,8 +8,8 @@
 // an earlier run's directory holding nothing but what that run wrote (common/output_dir.h);
 // anything else is refused before the run starts. DIR is assembled as DIR.tmp-XXXXXX and
 // renamed into place only when everything is written; on failure or SIGINT/SIGTERM it is
-// removed (and by the SIGABRT handler should libsumo abort), so a DIR that exists is complete. A --record-problems directory left by a failed
-// run holds a file INCOMPLETE.
+// removed (and by the SIGABRT handler should libsumo abort), so a DIR that exists is complete.
+// A --record-problems directory left by a failed run holds a file INCOMPLETE.
 // The checks in summary.json use the limits of --thresholds (default: checks.h). With
 // --fail-on, a completed run exits 1 when a check of a named group fails (collision, tube,
 // comfort, road, ttc, progress, speed, or all), naming each on stderr; otherwise it exits 0.
