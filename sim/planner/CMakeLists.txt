@@ -13,6 +13,7 @@ add_library(clearance_planner STATIC
   lateral_reach.cpp
   speed_profile.cpp
   traffic_light.cpp
+  crossing_yield.cpp
   stage_builder.cpp
   planner.cpp
 )

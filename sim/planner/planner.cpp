@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "crossing_yield.h"
 #include "errors.h"
 #include "lateral_reach.h"
 #include "path_extent.h"
@@ -79,6 +80,7 @@ struct Planner::Impl {
   RoutePath path;
   Polyline centreline;
   PathSpeedLimit speed_limit;
+  std::vector<RouteCrossing> crossings;
   double kerb_sign = 1.0;
   OvertakeDecision overtake;
   bool have_s = false;
@@ -91,7 +93,8 @@ struct Planner::Impl {
        const VehicleLimits& veh)
       : settings(s), ego(e), horizon(h), selection(sel), vehicle(veh),
         path(r, route, s.path, LanePlanOptions{start_pos, s.target_speed, s.lane_change}),
-        centreline(path.Centreline()), speed_limit(path, settings, steering), kerb_sign(r.kerb_sign()) {}
+        centreline(path.Centreline()), speed_limit(path, settings, steering), crossings(RouteCrossings(r, path)),
+        kerb_sign(r.kerb_sign()) {}
 
   // The ego's arc length, searched near the last one (everywhere after a jump).
   double ProjectEgo(const Point& p, double speed) {
@@ -132,11 +135,14 @@ struct Planner::Impl {
       safety_cap = SafetySpeedCap(settings.speed_from_safety, settings.target_speed, selection.biasing.s_target,
                                   last_stages, in.predicted_e_lat);
     }
+    const double corridor = 0.5 * ego.width + std::max(settings.corridor_margin, settings.tube.object_margin);
+    const double stop = std::min(
+        TrafficLightStop(path, in.signal, s0, ego.front(), in.speed, settings.max_decel, settings.static_lookahead),
+        CrossingYieldStop(crossings, path, in.objects, s0, ego.front(), corridor, in.speed, settings.max_decel,
+                          settings.static_lookahead));
     const SpeedPlan speed = PlanSpeed(path, speed_limit, settings, ego, horizon, in.objects, extents, shift, reach,
                                       s0, in.speed, in.ego(kKappa), &passing,
-                                      settings.speed_from_safety.enabled ? &safety_cap : nullptr,
-                                      TrafficLightStop(path, in.signal, s0, ego.front(), in.speed, settings.max_decel,
-                                                       settings.static_lookahead));
+                                      settings.speed_from_safety.enabled ? &safety_cap : nullptr, stop);
     StagePlan stages = BuildStages(path, shift, settings, ego, speed, predicted, selection, &passing);
     if (settings.speed_from_safety.enabled) RememberSelection(speed, stages, in.objects);
 

@@ -8,8 +8,9 @@
 //  - tube: the ego lane's edges, a configurable reach across the centre line into the oncoming
 //    lane where it is free, never onto a sidewalk or over a kerb; cut at objects' predicted
 //    footprints plus a margin; shrinking smoothly toward the reference before junctions;
-//  - speed: target speed, slowing behind a leader, yielding to pedestrians on a crossing ahead,
-//    waiting for a gap before a lane change; within what the steering can track; optionally
+//  - speed: target speed, slowing behind a leader, yielding to pedestrians in the path ahead and
+//    at zebra crossings (crossing_yield.h), stopping at red lights, waiting for a gap before a
+//    lane change; within what the steering can track; optionally
 //    slower where the predicted safety is small;
 //  - overtaking: a slow cyclist or vehicle ahead in the lane is passed through the neighbouring
 //    lane when it is free long enough (overtake.h), else followed;

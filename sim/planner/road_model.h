@@ -20,6 +20,7 @@ struct LaneGeometry {
   double speed_limit = 13.89;  ///< [m/s]
   bool internal = false;       ///< junction-internal lane
   bool sidewalk = false;       ///< pedestrians only
+  bool crossing = false;       ///< a pedestrian crossing over the carriageway (internal, pedestrians only)
   bool bike_lane = false;      ///< bicycles only
   bool allows_cars = true;     ///< passenger vehicles allowed
   std::vector<std::string> successors;  ///< lanes reachable next (internal lanes included)

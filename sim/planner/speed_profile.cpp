@@ -164,7 +164,7 @@ SpeedPlan PlanSpeed(const RoutePath& path, const PathSpeedLimit& limit, const Pl
                     const EgoFootprint& ego, const Horizon& horizon, const std::vector<ObservedObject>& objects,
                     const std::vector<std::vector<PathExtent>>& ext, const ReferenceShift& shift,
                     const LateralReach& reach, double s0, double speed, double ego_kappa,
-                    const OvertakeManoeuvre* overtake, const SafetySpeedCap* safety_cap, double light_stop) {
+                    const OvertakeManoeuvre* overtake, const SafetySpeedCap* safety_cap, double stop_at) {
   const int N = horizon.N;
   const double Ts = horizon.Ts;
   const double front = ego.front();
@@ -249,7 +249,7 @@ SpeedPlan PlanSpeed(const RoutePath& path, const PathSpeedLimit& limit, const Pl
     }
     walks_ahead[i] = along;
   }
-  double s_stop = light_stop;
+  double s_stop = stop_at;
   double s_pass = std::numeric_limits<double>::infinity();  // where the front reaches a pedestrian passed beside
   for (size_t i = 0; i < objects.size(); ++i) {
     if (objects[i].object_class != ObjectClass::kPedestrian || walks_ahead[i]) continue;

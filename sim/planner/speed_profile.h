@@ -89,13 +89,13 @@ class LateralReach;
 /// `ego_kappa`: the ego's curvature now (for the catch-up limit). `overtake` (optional): the road
 /// user being overtaken counts as in the ego's corridor until the shifted reference leaves its
 /// clearance (not just corridor_margin) to it. `safety_cap` (optional): the speed-from-safety cap
-/// at arc length s (safety_speed.h). `light_stop`: the rear-axle arc length to be stopped at for
-/// a traffic light (traffic_light.h), +∞ for none.
+/// at arc length s (safety_speed.h). `stop_at`: the rear-axle arc length to be stopped at for
+/// a traffic light (traffic_light.h) or a crossing (crossing_yield.h), +∞ for none.
 SpeedPlan PlanSpeed(const RoutePath& path, const PathSpeedLimit& limit, const PlannerSettings& settings,
                     const EgoFootprint& ego, const Horizon& horizon, const std::vector<ObservedObject>& objects,
                     const std::vector<std::vector<PathExtent>>& extents, const ReferenceShift& shift,
                     const LateralReach& reach, double s0, double speed, double ego_kappa,
                     const OvertakeManoeuvre* overtake = nullptr, const SafetySpeedCap* safety_cap = nullptr,
-                    double light_stop = std::numeric_limits<double>::infinity());
+                    double stop_at = std::numeric_limits<double>::infinity());
 
 }  // namespace clearance::sim

@@ -1,5 +1,6 @@
 #include "sumo_network.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 
@@ -29,6 +30,16 @@ Polyline ToPolyline(const libsumo::TraCIPositionVector& v) {
   Polyline out;
   for (const libsumo::TraCIPosition& p : v.value) out.emplace_back(p.x, p.y);
   return out;
+}
+
+// netconvert names a crossing's lane ":<junction>_c<k>_0" (a walking area's ":<junction>_w<k>_0");
+// libsumo 1.15 has no getter for an edge's function.
+bool IsCrossingLane(const std::string& id) {
+  const size_t lane = id.rfind('_');
+  if (lane == std::string::npos || lane == 0) return false;
+  const size_t edge = id.rfind('_', lane - 1);
+  if (edge == std::string::npos || edge + 2 >= lane || id[edge + 1] != 'c') return false;
+  return std::all_of(id.begin() + edge + 2, id.begin() + lane, [](char ch) { return ch >= '0' && ch <= '9'; });
 }
 
 }  // namespace
@@ -71,6 +82,7 @@ SumoNetwork ReadSumoNetwork(const std::string& net_file) {
     if (classes.empty()) classes.insert("all");
     g.sidewalk = classes == std::set<std::string>{"pedestrian"};
     g.bike_lane = classes == std::set<std::string>{"bicycle"};
+    g.crossing = g.internal && g.sidewalk && IsCrossingLane(id);
     g.allows_cars = classes.count("all") > 0 || classes.count("passenger") > 0;
     for (const libsumo::TraCIConnection& c : libsumo::Lane::getLinks(id)) {
       g.successors.push_back(c.approachedLane);

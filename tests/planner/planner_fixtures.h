@@ -131,6 +131,19 @@ inline RoadModel TwoLaneApproach(double length = 50.0) {
   return road;
 }
 
+/// A zebra crossing lane `id` from `a` to `b` (its centre line), `width` wide, as netconvert
+/// builds one: junction-internal, pedestrians only.
+inline void AddCrossing(RoadModel* road, const std::string& id, const Point& a, const Point& b, double width = 4.0) {
+  LaneGeometry c;
+  c.id = id;
+  c.edge = id.substr(0, id.rfind('_'));
+  c.internal = c.sidewalk = c.crossing = true;
+  c.allows_cars = false;
+  c.width = width;
+  c.shape = {a, b};
+  road->lanes[id] = c;
+}
+
 /// The tube bound on the kerb side and on the centre side, as magnitudes (positive toward that side).
 inline double KerbBound(const Stage& st, double kerb_sign) { return kerb_sign > 0 ? st.e_lat_max : -st.e_lat_min; }
 inline double CentreBound(const Stage& st, double kerb_sign) { return kerb_sign > 0 ? -st.e_lat_min : st.e_lat_max; }

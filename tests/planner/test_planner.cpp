@@ -248,6 +248,71 @@ TEST_CASE("planner: yields to a pedestrian crossing in the path, not to one on t
   CHECK(x > 60.0);     // and drove on once the pedestrian had crossed
 }
 
+TEST_CASE("planner: waits before a zebra while a pedestrian crosses it, not on it") {
+  // A 4 m zebra over the street at x = 58..62. The pedestrian walks it from the kerb along its
+  // far side (x = 61.5) at 1.0 m/s: the per-pedestrian stop, 2 m before it, would leave the
+  // ego's front on the zebra (at 59.25 m). The crossing rule stops the front kStopLineGap before
+  // the zebra, while the pedestrian is on the zebra in the ego's corridor or about to be.
+  const bool lefthand = GENERATE(true, false);
+  CAPTURE(lefthand);
+  RoadModel road = StraightStreet(lefthand, 200.0);
+  const double k = road.kerb_sign();
+  AddCrossing(&road, ":Z_c0_0", Point(60.0, k * 4.7), Point(60.0, -k * 4.7));
+  const ObservedObject ped = MovingObject("p", ObjectClass::kPedestrian, {61.5, k * 6.5, 0.0, 0.5, 0.5},
+                                         Point(0, -k * 1.0));
+  Planner planner(road, {"AB"}, PlannerSettings{}, kEgo, kHorizon);
+  double x = 30.0, v = 8.0, t = 0.0, front_max_waiting = 0.0;
+  bool waited = false;
+  for (int step = 0; step < 500; ++step, t += kHorizon.Ts) {
+    const ObservedObject now = Advance(ped, t);
+    const PlannerOutput out = planner.Plan(At(x, k * 1.6, 0.0, v, {now}));
+    v = out.speed_command;
+    x += v * kHorizon.Ts;
+    // While the pedestrian is in the lane (± half width + its half size) the front is off the zebra.
+    if (std::abs(now.box.y - k * 1.6) < kHw + 0.35) {
+      REQUIRE(x + kEgo.front() < 58.0);
+      front_max_waiting = std::max(front_max_waiting, x + kEgo.front());
+      waited = waited || v < 0.05;
+    }
+  }
+  CHECK(waited);
+  CHECK(58.0 - front_max_waiting == Approx(kStopLineGap).margin(0.3));
+  CHECK(x > 100.0);  // and drove on once it had crossed
+}
+
+TEST_CASE("planner: a zebra is no stop for pedestrians beside it, walking away, or too late to stop for") {
+  const bool lefthand = GENERATE(true, false);
+  CAPTURE(lefthand);
+  RoadModel road = StraightStreet(lefthand, 200.0);
+  const double k = road.kerb_sign();
+  AddCrossing(&road, ":Z_c0_0", Point(60.0, k * 4.7), Point(60.0, -k * 4.7));
+  auto first_plan = [&](double x, const ObservedObject& p) {
+    Planner planner(road, {"AB"}, PlannerSettings{}, kEgo, kHorizon);
+    return planner.Plan(At(x, k * 1.6, 0.0, 8.0, {p}));
+  };
+  auto cruises = [](const PlannerOutput& out) {
+    for (const Stage& st : out.stages) {
+      if (st.v != Approx(8.0).margin(1e-12)) return false;
+    }
+    return true;
+  };
+  using O = ObjectClass;
+  // Standing at the kerb end of the zebra; walking along the sidewalk past it; on the zebra,
+  // across the ego's lane already and walking away from it.
+  CHECK(cruises(first_plan(10.0, MovingObject("kerb", O::kPedestrian, {60.0, k * 5.4, 0.0, 0.5, 0.5}, Point(0, 0)))));
+  CHECK(cruises(first_plan(10.0, MovingObject("along", O::kPedestrian, {52.0, k * 5.7, 0.0, 0.5, 0.5},
+                                              Point(1.4, 0)))));
+  CHECK(cruises(first_plan(10.0, MovingObject("away", O::kPedestrian, {60.0, -k * 1.0, 0.0, 0.5, 0.5},
+                                              Point(0, -k * 1.2)))));
+  // Stepping onto it, 3.8 s from the ego's corridor (beyond the 3 s horizon): braked for from
+  // 20 m, not from 10 m (8 m/s needs 10.7 m at 3 m/s² to stop 1 m before it: too late; the ego
+  // is over it 1.5 s before the pedestrian reaches its lane).
+  const ObservedObject coming = MovingObject("coming", O::kPedestrian, {60.0, k * 7.7, 0.0, 0.5, 0.5},
+                                             Point(0, -k * 1.2));
+  CHECK_FALSE(cruises(first_plan(58.0 - 20.0 - kEgo.front(), coming)));
+  CHECK(cruises(first_plan(58.0 - 10.0 - kEgo.front(), coming)));
+}
+
 TEST_CASE("planner: a pedestrian walking ahead in the lane is followed, with plans that say so") {
   const bool lefthand = GENERATE(true, false);
   CAPTURE(lefthand);

@@ -86,6 +86,13 @@ TEST_CASE("sumo_world: the road model of the left-hand street") {
   REQUIRE(road.junctions.count("M"));
   CHECK(road.junctions.at("M").size() >= 4);
   CHECK(road.kerb_sign() == 1.0);
+  // The zebra at M is a crossing; its walking areas and the car lanes through M are not.
+  REQUIRE(road.lanes.count(":M_c0_0"));
+  CHECK(road.lanes.at(":M_c0_0").crossing);
+  REQUIRE(road.lanes.count(":M_w0_0"));
+  CHECK_FALSE(road.lanes.at(":M_w0_0").crossing);
+  CHECK_FALSE(road.lanes.at(":M_2_1").crossing);
+  CHECK_FALSE(car.crossing);
 }
 
 TEST_CASE("sumo_world: the right-hand street puts the kerb on the right") {
