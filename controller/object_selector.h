@@ -2,6 +2,8 @@
 // The paper's "most constraining object" rule (docs/formulation.md, "Object selection"): at each
 // stage and side, among the objects on that side, the one minimizing f_s(d_ref) + s_lon;
 // objects whose value is ≥ s_target are too far to matter and dropped (up to drop_tolerance).
+// Given what the ego can do at each stage (StageRoom), road users in line with it are left out
+// (docs/formulation.md, "Objects in line").
 
 #include <array>
 #include <optional>
@@ -20,7 +22,7 @@ struct PredictedObject {
   std::vector<OrientedBox> footprints;  ///< N+1 entries, stage k at time k·Ts
   /// False for a road user that follows the ego in its lane: keeping clear is the follower's job,
   /// and no lateral move gets the ego out of the way of one driving up behind it (BuildTube
-  /// then skips it; the selection for biasing still sees it).
+  /// then skips it; the selection for biasing leaves it out only as any road user in line).
   bool cuts_tube = true;
 };
 
@@ -33,6 +35,12 @@ struct SafetySettings {
   /// only approaches s_target asymptotically, so the literal rule (≥ s_target) would keep every
   /// object on the map; the bound such an object imposes costs at most α·(drop_tolerance·s_target)².
   double drop_tolerance = 1e-3;
+  /// At a stage planned at least this fast [m/s], an object that overlaps the ego's footprint
+  /// laterally wherever in the tube the ego is (in line with it: a leader or follower) is not
+  /// selected (SelectObjects with StageRoom). Slower, it still is: there its s_lon holds s, and
+  /// freed from it biasing moved a crawling ego toward a free oncoming lane, where it could not
+  /// get back in time for the next oncoming car (README, "Why biasing gains so little here").
+  double in_line_min_speed = 3.0;
 
   const LateralSafety& For(ObjectClass c) const { return lateral[static_cast<int>(c)]; }
   LateralSafety& For(ObjectClass c) { return lateral[static_cast<int>(c)]; }
@@ -45,10 +53,21 @@ struct StageSelection {
   int right_object = -1;
 };
 
-/// Selection for every stage of `refs` (N+1 reference poses).
+/// What the ego can do at one stage: its tube and its planned speed.
+struct StageRoom {
+  double e_min = 0.0, e_max = 0.0;  ///< [m]
+  double v = 0.0;                   ///< [m/s]
+};
+
+/// Selection for every stage of `refs` (N+1 reference poses). With `room` (N+1 entries), an
+/// object in line with the ego at a stage planned at least `safety.in_line_min_speed` fast is
+/// not selected there: it overlaps the ego's footprint laterally at every e in [e_min, e_max],
+/// so f_s of it is ~0 whatever the ego does, and its bound s ≤ s_lon would hold the one safety
+/// variable below every object beside the ego, leaving no lateral reason to keep clear of them.
 std::vector<StageSelection> SelectObjects(const std::vector<ReferencePose>& refs, const EgoFootprint& ego,
                                           const std::vector<PredictedObject>& objects,
-                                          const SafetySettings& safety, double s_target);
+                                          const SafetySettings& safety, double s_target,
+                                          const std::vector<StageRoom>* room = nullptr);
 
 /// Copies the selection into the problem's stages.
 void ApplySelection(const std::vector<StageSelection>& selection, MpcProblem* problem);

@@ -14,7 +14,8 @@
 //    slower where the predicted safety is small;
 //  - overtaking: a slow cyclist or vehicle ahead in the lane is passed through the neighbouring
 //    lane when it is free long enough (overtake.h), else followed;
-//  - the most constraining object per side and stage, for the MPC's safety rows.
+//  - the most constraining object per side and stage, for the MPC's safety rows (road users in
+//    line with the ego left out at speed: object_selector.h, StageRoom).
 //
 // One planning step, in order: project the ego onto the path → predict the objects (constant
 // velocity, prediction.h) → their path extents (path_extent.h) → the reference shift

@@ -48,7 +48,9 @@ StagePlan BuildStages(const RoutePath& path, const ReferenceShift& shift, const 
     roads[k] = RoadAt(path.SampleAt(sk), out.shift[k], settings, open);
   }
   const std::vector<TubeBounds> tube = BuildTube(refs, roads, ego, objects, settings.tube);
-  out.selection = SelectObjects(refs, ego, objects, selection.safety, selection.biasing.s_target);
+  std::vector<StageRoom> room(n);
+  for (size_t k = 0; k < n; ++k) room[k] = StageRoom{tube[k].e_min, tube[k].e_max, speed.v[k]};
+  out.selection = SelectObjects(refs, ego, objects, selection.safety, selection.biasing.s_target, &room);
 
   out.stages.resize(n);
   for (size_t k = 0; k < n; ++k) {

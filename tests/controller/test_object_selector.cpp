@@ -61,6 +61,38 @@ TEST_CASE("Selection changes with the predicted motion from stage to stage") {
   CHECK(sel[1].left_object == 0);
 }
 
+TEST_CASE("At speed, a road user the ego cannot get beside within its tube is not selected") {
+  // A car 3 m ahead in the ego's lane, 0.3 m left of the reference (lateral overlap 1.6 m):
+  // f_s(-1.6) ≈ 0, so it would cap s at its s_lon. An oncoming car 1.4 m to the right.
+  SafetySettings safety;
+  const std::vector<ReferencePose> refs(2, kOrigin);
+  auto object = [](const char* id, OrientedBox b) {
+    return PredictedObject{id, ObjectClass::kCar, std::vector<OrientedBox>(2, b)};
+  };
+  const std::vector<PredictedObject> objects = {object("leader", Box(8.25, 0.3, 0.0, 4.5, 1.8)),
+                                                object("oncoming", Box(0.0, -3.3, 3.14159265, 4.5, 1.8))};
+  auto select = [&](double e_min, double e_max, double v) {
+    const std::vector<StageRoom> room(2, StageRoom{e_min, e_max, v});
+    return SelectObjects(refs, kEgo, objects, safety, 1.0, &room)[0];
+  };
+  // Without room (the paper's rule) the leader is the left side's object.
+  const StageSelection plain = SelectObjects(refs, kEgo, objects, safety, 1.0)[0];
+  CHECK(plain.left_object == 0);
+  CHECK(plain.right_object == 1);
+  REQUIRE(plain.left);
+  CHECK(plain.left->d_ref == Approx(-1.6));
+  // At 8 m/s a ±0.7 m tube cannot take the ego beside it: not selected; the oncoming car still is.
+  const StageSelection fast = select(-0.7, 0.7, 8.0);
+  CHECK(fast.left_object == -1);
+  CHECK_FALSE(fast.left);
+  CHECK(fast.right_object == 1);
+  // A tube reaching 1.8 m to the right (a free lane beside) could: selected again.
+  CHECK(select(-1.8, 0.7, 8.0).left_object == 0);
+  // Crawling (below in_line_min_speed, 3 m/s) it is selected as in the paper's rule.
+  CHECK(select(-0.7, 0.7, 2.9).left_object == 0);
+  CHECK(select(-0.7, 0.7, 3.0).left_object == -1);
+}
+
 TEST_CASE("Object class names round-trip and unknown classes are refused") {
   for (ObjectClass c : kObjectClasses) CHECK(ObjectClassFromString(ToString(c)) == c);
   CHECK_THROWS_WITH(ObjectClassFromString("dragon"), Catch::Contains("dragon"));
