@@ -10,8 +10,8 @@
 //    footprints plus a margin; shrinking smoothly toward the reference before junctions;
 //  - speed: target speed, slowing behind a leader, yielding to pedestrians in the path ahead and
 //    at zebra crossings (crossing_yield.h), stopping at red lights, waiting for a gap before a
-//    lane change; within what the steering can track; optionally
-//    slower where the predicted safety is small;
+//    lane change; within what the steering can track; optionally slower where the predicted
+//    safety is small;
 //  - overtaking: a slow cyclist or vehicle ahead in the lane is passed through the neighbouring
 //    lane when it is free long enough (overtake.h), else followed;
 //  - the most constraining object per side and stage, for the MPC's safety rows (road users in
