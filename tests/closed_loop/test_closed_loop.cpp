@@ -19,7 +19,10 @@
 //     free-road speed, waiting in its lane, passes the parked car after it and gains clearance to
 //     both; with it off the run is unchanged;
 //   - grid_traffic with a steering-rate bound of ±0.05 1/(m·s): completes its route inside the
-//     tube (≤ 0.05 m).
+//     tube (≤ 0.05 m);
+//   - followed closely by a car (follow_oncoming): biasing still moves the ego away from an
+//     oncoming car; with in-line road users selected at every speed (the paper's rule) the
+//     follower's longitudinal term holds s and it does not.
 
 #include <algorithm>
 #include <map>
@@ -318,4 +321,21 @@ TEST_CASE("closed loop: grid_traffic with a steering-rate bound of 0.05 1/(m s) 
   CHECK(r.metrics.min_clearance > 0.1);
   for (const CollisionEvent& e : r.metrics.collision_events) CHECK_FALSE(e.footprints_touch);
   CHECK(r.result.solver_failures == 0);
+}
+
+TEST_CASE("closed loop: followed closely, biasing still keeps clear of an oncoming car", "[closed_loop]") {
+  const Run off = RunScenario("follow_oncoming", false);
+  const Run on = RunScenario("follow_oncoming", true);
+  Scenario paper = LoadNamed("follow_oncoming");
+  paper.controller.safety.in_line_min_speed = 1e9;  // faster than any stage
+  const Run held = RunConfigured(paper);
+  CheckSafeRun(off, "biasing off");
+  CheckSafeRun(on, "biasing on");
+  CheckSafeRun(held, "biasing on, in-line road users always selected");
+  const double c_off = PassOf(off.metrics, "oncoming").clearance;
+  const double c_on = PassOf(on.metrics, "oncoming").clearance;
+  const double c_held = PassOf(held.metrics, "oncoming").clearance;
+  CAPTURE(c_off, c_on, c_held);
+  CHECK(c_on >= c_off + 0.03);
+  CHECK(c_held <= c_off + 0.01);
 }
