@@ -135,7 +135,7 @@ struct Planner::Impl {
       safety_cap = SafetySpeedCap(settings.speed_from_safety, settings.target_speed, selection.biasing.s_target,
                                   last_stages, in.predicted_e_lat);
     }
-    const double corridor = 0.5 * ego.width + std::max(settings.corridor_margin, settings.tube.object_margin);
+    const double corridor = 0.5 * ego.width + settings.CorridorMargin();
     const double stop = std::min(
         TrafficLightStop(path, in.signal, s0, ego.front(), in.speed, settings.max_decel, settings.static_lookahead),
         CrossingYieldStop(crossings, path, in.objects, s0, ego.front(), corridor, in.speed, settings.max_decel,

@@ -2,6 +2,7 @@
 // The planner's settings (scenario key `planner`, docs/scenario_format.md). Every length in
 // metres, speed in m/s, acceleration in m/s², time in s.
 
+#include <algorithm>
 #include <string>
 
 #include "lane_change.h"
@@ -48,6 +49,9 @@ struct PlannerSettings {
   /// InputError naming `where`.field: negative/non-finite values, target_speed ≤ 0,
   /// emergency_decel < max_decel (inverted), path settings.
   void Validate(const std::string& where) const;
+  /// How far beyond the ego's half width its corridor reaches: max(corridor_margin,
+  /// tube.object_margin) [m] (docs/planner.md, "Speed rule").
+  double CorridorMargin() const { return std::max(corridor_margin, tube.object_margin); }
 };
 
 /// A numeric planner setting by its scenario key: where it lives in PlannerSettings.

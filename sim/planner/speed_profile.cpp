@@ -170,7 +170,7 @@ SpeedPlan PlanSpeed(const RoutePath& path, const PathSpeedLimit& limit, const Pl
   const double front = ego.front();
   const double b = settings.max_decel;
   const double hw = 0.5 * ego.width;
-  const double margin = std::max(settings.corridor_margin, settings.tube.object_margin);
+  const double margin = settings.CorridorMargin();
   const double corridor = hw + margin;
   // Is the footprint `x` in the swept path (± half_width) of the ego (rear axle at s_ego then)?
   // The path's centre beside it is the shifted reference, or, where the car cannot get there in
