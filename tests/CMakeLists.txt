@@ -106,6 +106,7 @@ clearance_test_executable(suite_tests unit LIBS clearance_suite SOURCES
   suite/test_suite_report.cpp
   suite/test_perturbations.cpp
   suite/test_passes_table.cpp
+  suite/test_median_gain.cpp
   suite/test_report_html.cpp)
 
 clearance_test_executable(compare_tests unit LIBS clearance_compare SOURCES

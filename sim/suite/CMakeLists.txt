@@ -10,6 +10,7 @@ add_library(clearance_suite STATIC
   suite_statistics.cpp
   passes_table.cpp
   paired_passes.cpp
+  median_gain.cpp
   suite_report.cpp
   robustness_table.cpp
   report_markdown.cpp

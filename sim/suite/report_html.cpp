@@ -209,6 +209,13 @@ std::string ReportHtml(const SuiteReport& r, const ReportHtmlInputs& in) {
     }
   }
   s += "</tbody></table>\n";
+  auto interval = [](const GainInterval& g) {
+    return fmt::format("{} m (95 % bootstrap interval {} … {} m)", Signed(g.estimate), Signed(g.lo), Signed(g.hi));
+  };
+  s += fmt::format("<p id=\"median-gain\">Median gain, biasing − nominal: {}; median Δ of the paired passes: {}. "
+                   "From {} resamples of the {} scenarios, each with its two runs.</p>\n",
+                   interval(r.gain.suite_median), interval(r.gain.paired_median), r.gain.resamples,
+                   r.gain.scenarios);
 
   // Paired passes.
   int unpaired = 0;

@@ -23,6 +23,12 @@ std::string Code(const std::string& text) {
   return "`" + t + "`";
 }
 
+// "+0.230 m (95 % bootstrap interval +0.051 … +0.331 m)".
+std::string WithInterval(const GainInterval& g) {
+  return fmt::format("{} m (95 % bootstrap interval {} … {} m)", Cell(g.estimate, "{:+.3f}"), Cell(g.lo, "{:+.3f}"),
+                     Cell(g.hi, "{:+.3f}"));
+}
+
 // Passes matched by (scenario, seed, agent, agent_pass) across the two variants.
 std::string PairedMarkdown(const SuiteReport& r) {
   const double tol = r.paired_tolerance;
@@ -32,6 +38,8 @@ std::string PairedMarkdown(const SuiteReport& r) {
                    "biasing passes have no partner. **{} got worse with biasing by more than {:g} m.** "
                    "Δ = biasing − nominal clearance.\n\n",
                    r.paired.pairs.size(), r.paired.only_a.size(), r.paired.only_b.size(), worse.size(), tol);
+  s += fmt::format("Median Δ: {}, resampling scenarios as for the medians above.\n\n",
+                   WithInterval(r.gain.paired_median));
   s += fmt::format("| class | matched | worse (Δ < −{0:g} m) | better (Δ > {0:g} m) | worst Δ [m] |\n", tol);
   s += "|---|---:|---:|---:|---:|\n";
   for (const auto& [c, cs] : SummarizeByClass(r.paired, tol)) {
@@ -158,6 +166,10 @@ std::string ReportMarkdown(const SuiteReport& r, bool have_png) {
       if (v->by_class.at(c).count > 0) row(ToString(c), v->by_class.at(c));
     }
   }
+  s += fmt::format("\nMedian gain, biasing − nominal: {}, from {} resamples of the {} scenarios, each with its "
+                   "two runs (a drive's passes are not independent, and which drives a suite holds decides its mix "
+                   "of passes).\n",
+                   WithInterval(r.gain.suite_median), r.gain.resamples, r.gain.scenarios);
   s += PairedMarkdown(r);
   s += "\n## Speed and clearance per pass\n\n";
   s += "[speed_clearance.svg](speed_clearance.svg): one point per pass, the ego's speed at closest approach "

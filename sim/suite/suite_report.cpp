@@ -146,6 +146,11 @@ SuiteReport BuildSuiteReport(const std::string& suite, std::vector<RunResult> ru
     r.passes.insert(r.passes.end(), rows.begin(), rows.end());
   }
   r.paired = PairPasses(nominal_rows, biasing_rows);
+  std::vector<ScenarioKey> scenarios;
+  for (const RunResult& run : r.runs) {
+    if (run.entry.ok) scenarios.emplace_back(run.entry.name, run.summary.seed);
+  }
+  r.gain = BootstrapMedianGain(scenarios, r.passes, r.paired);
   r.robustness = BuildRobustnessTable(r.runs);
   return r;
 }
@@ -310,6 +315,13 @@ ojson SuiteSummaryJson(const SuiteReport& r) {
   }
   paired["by_class"] = by_class;
   j["paired_passes"] = paired;
+  auto interval = [](const GainInterval& i) {
+    return ojson{{"estimate", JsonReal(i.estimate)}, {"lo", JsonReal(i.lo)}, {"hi", JsonReal(i.hi)}};
+  };
+  j["median_gain"] = {{"scenarios", r.gain.scenarios},
+                      {"resamples", r.gain.resamples},
+                      {"suite_median", interval(r.gain.suite_median)},
+                      {"paired_median", interval(r.gain.paired_median)}};
   return j;
 }
 

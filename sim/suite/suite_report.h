@@ -18,6 +18,7 @@
 #include "speed_clearance_figure.h"
 #include "object_geometry.h"
 #include "robustness_table.h"
+#include "median_gain.h"
 #include "paired_passes.h"
 #include "passes_table.h"
 #include "run_summary.h"
@@ -99,6 +100,7 @@ struct SuiteReport {
   std::vector<PassRow> passes;     ///< every pass of every successful run, in run order (passes.csv)
   Pairing paired;                  ///< nominal (a) with biasing (b)
   double paired_tolerance = 0.05;  ///< [m] a paired pass "got worse" when it lost more than this
+  MedianGain gain;                 ///< biasing − nominal medians with bootstrap intervals
 
   int failed_runs() const { return variants[0].failed_runs + variants[1].failed_runs; }
 };
