@@ -46,9 +46,9 @@ std::string Link(const ReportHtmlInputs& in, const std::string& path, const std:
 }
 
 // Paired passes as a scatter plot: nominal on x, biasing on y, the diagonal for "no change".
-std::string PairScatter(const std::vector<PairedPass>& pairs) {
+std::string PairScatter(const std::vector<PassPair>& pairs) {
   double hi = 2.0;
-  for (const PairedPass& p : pairs) hi = std::max({hi, p.nominal, p.biasing});
+  for (const PassPair& p : pairs) hi = std::max({hi, p.a.clearance, p.b.clearance});
   hi = std::ceil(hi * 2.0) / 2.0;
   const double size = 340, left = 50, top = 20;
   auto X = [&](double v) { return left + v / hi * size; };
@@ -68,11 +68,11 @@ std::string PairScatter(const std::vector<PairedPass>& pairs) {
   }
   s += fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"#888\" stroke-dasharray=\"5 4\"/>\n",
                    X(0), Y(0), X(hi), Y(hi));
-  for (const PairedPass& p : pairs) {
+  for (const PassPair& p : pairs) {
     s += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3.2\" fill=\"{}\" fill-opacity=\"0.75\"><title>{} {} ({}): "
                      "{:.2f} → {:.2f} m</title></circle>\n",
-                     X(p.nominal), Y(p.biasing), ClassColour(p.object_class), Esc(p.scenario), Esc(p.agent),
-                     ToString(p.object_class), p.nominal, p.biasing);
+                     X(p.a.clearance), Y(p.b.clearance), ClassColour(p.a.object_class), Esc(p.a.scenario),
+                     Esc(p.a.agent), ToString(p.a.object_class), p.a.clearance, p.b.clearance);
   }
   s += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\">nominal clearance [m]</text>\n", left + size / 2,
                    top + size + 38);
@@ -133,44 +133,6 @@ constexpr const char* kScript = R"JS(
 
 }  // namespace
 
-std::vector<PairedPass> PairPasses(const SuiteReport& r, int* unpaired) {
-  std::vector<PairedPass> out;
-  int lone = 0;
-  std::map<int, const RunResult*> nominal, biasing;
-  for (const RunResult& run : r.runs) {
-    if (!run.entry.ok) continue;
-    (run.entry.variant == Variant::kNominal ? nominal : biasing)[run.entry.unit] = &run;
-  }
-  for (const auto& [unit, n] : nominal) {
-    const auto b = biasing.find(unit);
-    if (b == biasing.end()) {
-      lone += static_cast<int>(n->summary.metrics.passes.size());
-      continue;
-    }
-    std::map<std::string, std::vector<const Pass*>> by_agent_b;
-    for (const Pass& p : b->second->summary.metrics.passes) by_agent_b[p.agent].push_back(&p);
-    std::map<std::string, size_t> used;
-    int matched_b = 0;
-    for (const Pass& p : n->summary.metrics.passes) {
-      const std::vector<const Pass*>& list = by_agent_b[p.agent];
-      size_t& k = used[p.agent];
-      if (k < list.size()) {
-        out.push_back({n->entry.name, p.agent, p.object_class, p.clearance, list[k]->clearance});
-        ++k;
-        ++matched_b;
-      } else {
-        ++lone;
-      }
-    }
-    lone += static_cast<int>(b->second->summary.metrics.passes.size()) - matched_b;
-  }
-  for (const auto& [unit, b] : biasing) {
-    if (!nominal.count(unit)) lone += static_cast<int>(b->summary.metrics.passes.size());
-  }
-  if (unpaired) *unpaired = lone;
-  return out;
-}
-
 std::string ReportHtml(const SuiteReport& r, const ReportHtmlInputs& in) {
   const VariantSummary& n = r.variants[0];
   const VariantSummary& b = r.variants[1];
@@ -218,13 +180,13 @@ std::string ReportHtml(const SuiteReport& r, const ReportHtmlInputs& in) {
                    r.gain.scenarios);
 
   // Paired passes.
-  int unpaired = 0;
-  const std::vector<PairedPass> pairs = PairPasses(r, &unpaired);
+  const std::vector<PassPair>& pairs = r.paired.pairs;
+  const size_t unpaired = r.paired.only_a.size() + r.paired.only_b.size();
   std::vector<double> deltas;
   int better = 0;
-  for (const PairedPass& p : pairs) {
-    deltas.push_back(p.biasing - p.nominal);
-    if (p.biasing > p.nominal) ++better;
+  for (const PassPair& p : pairs) {
+    deltas.push_back(p.delta());
+    if (p.delta() > 0.0) ++better;
   }
   const ClearanceStats ds = ComputeClearanceStats(deltas);
   s += "<h2 id=\"paired\">Paired passes: the same agent, nominal and biasing</h2>\n";
@@ -235,9 +197,9 @@ std::string ReportHtml(const SuiteReport& r, const ReportHtmlInputs& in) {
   s += "<div class=\"pairs\"><div class=\"figure\">\n" + PairScatter(pairs) + "</div>\n<div class=\"scroll\">";
   s += "<table class=\"sortable\" id=\"pairs\">\n" +
        Header({"scenario", "agent", "class", "nominal [m]", "biasing [m]", "Δ [m]"}) + "<tbody>\n";
-  for (const PairedPass& p : pairs) {
-    s += "<tr>" + Text(p.scenario) + Text(p.agent) + Text(ToString(p.object_class)) + Num(p.nominal) + Num(p.biasing) +
-         Num(p.biasing - p.nominal) + "</tr>\n";
+  for (const PassPair& p : pairs) {
+    s += "<tr>" + Text(p.a.scenario) + Text(p.a.agent) + Text(ToString(p.a.object_class)) + Num(p.a.clearance) +
+         Num(p.b.clearance) + Num(p.delta()) + "</tr>\n";
   }
   s += "</tbody></table></div></div>\n";
 

@@ -18,17 +18,6 @@
 
 namespace clearance::sim {
 
-/// Passes of the same agent in the nominal and biasing run of a scenario, the k-th with the k-th.
-struct PairedPass {
-  std::string scenario;
-  std::string agent;
-  ObjectClass object_class = ObjectClass::kPedestrian;
-  double nominal = 0.0, biasing = 0.0;  ///< clearances [m]
-};
-/// Every paired pass of a report, in run order; `unpaired` (if non-null) counts the passes with
-/// no counterpart (e.g. an agent passed twice in one variant and once in the other).
-std::vector<PairedPass> PairPasses(const SuiteReport& r, int* unpaired = nullptr);
-
 struct ReportHtmlInputs {
   std::string histogram_svg;        ///< histogram.svg's content (inlined)
   std::set<std::string> files;      ///< files that exist, relative to the suite directory

@@ -94,19 +94,16 @@ fs::path WriteSuite(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("paired passes: the k-th pass of an agent with its k-th in the other variant of the scenario") {
+TEST_CASE("report.html pairs the k-th pass of an agent with its k-th in the other variant of the scenario") {
   const fs::path d = WriteSuite("pairs");
-  const SuiteReport r = RebuildReport({d.string()}, d.string(), nullptr);
-  int unpaired = -1;
-  const std::vector<PairedPass> pairs = PairPasses(r, &unpaired);
-  REQUIRE(pairs.size() == 2);
-  CHECK(pairs[0].agent == "ped_a");
-  CHECK(pairs[0].nominal == 0.9);
-  CHECK(pairs[0].biasing == 1.5);
-  CHECK(pairs[1].agent == "ped_b");
-  CHECK(pairs[1].nominal == 1.0);
-  CHECK(pairs[1].biasing == 1.4);
-  CHECK(unpaired == 2);  // ped_b's second nominal pass, and lone's pass (its biasing run failed)
+  RebuildReport({d.string()}, d.string(), nullptr);
+  const std::string html = testing::ReadFile(d / "report.html");
+  // ped_b's second nominal pass has no partner, nor has lone's pass (its biasing run failed).
+  CHECK(html.find("<p>2 passes paired (") != std::string::npos);
+  CHECK(html.find(", 2 without a counterpart") != std::string::npos);
+  CHECK(html.find("<title>street ped_a (pedestrian): 0.90 → 1.50 m</title>") != std::string::npos);
+  CHECK(html.find("<title>street ped_b (pedestrian): 1.00 → 1.40 m</title>") != std::string::npos);
+  CHECK(html.find("1.10 →") == std::string::npos);
 }
 
 TEST_CASE("report.html: sections, sortable tables, the inline histogram, links to what exists, nothing fetched") {
