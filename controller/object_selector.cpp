@@ -14,6 +14,7 @@ void SafetySettings::Validate(const std::string& where) const {
     FailField(where + ".drop_tolerance", "must be in [0, 1)", drop_tolerance);
   }
   RequireNonNegative(in_line_min_speed, where + ".in_line_min_speed");
+  RequireNonNegative(standing_speed, where + ".standing_speed");
 }
 
 std::vector<StageSelection> SelectObjects(const std::vector<ReferencePose>& refs, const EgoFootprint& ego,
@@ -26,12 +27,14 @@ std::vector<StageSelection> SelectObjects(const std::vector<ReferencePose>& refs
     double best_left = threshold, best_right = threshold;
     const StageRoom* r = room != nullptr && k < room->size() ? &(*room)[k] : nullptr;
     const bool skip_in_line = r != nullptr && r->v >= safety.in_line_min_speed;
+    const bool standing = r != nullptr && r->v < safety.standing_speed;
     for (size_t i = 0; i < objects.size(); ++i) {
       const PredictedObject& o = objects[i];
       if (k >= o.footprints.size()) continue;
       const ObjectGap gap = ComputeGap(refs[k], ego, o.footprints[k]);
       // In line: the largest lateral gap the ego can have from it inside the tube is < 0.
       if (skip_in_line && (gap.side == Side::kLeft ? gap.d_ref - r->e_min : gap.d_ref + r->e_max) < 0.0) continue;
+      if (standing && gap.d_lon > 0.0) continue;  // ahead of the standing ego
       const LateralSafety& f = safety.For(o.object_class);
       const double s_lon = safety.longitudinal.Value(gap.d_lon, s_target);
       const double value = f.Value(gap.d_ref, s_target) + s_lon;

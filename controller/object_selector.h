@@ -3,7 +3,8 @@
 // stage and side, among the objects on that side, the one minimizing f_s(d_ref) + s_lon;
 // objects whose value is ≥ s_target are too far to matter and dropped (up to drop_tolerance).
 // Given what the ego can do at each stage (StageRoom), road users in line with it are left out
-// (docs/formulation.md, "Objects in line").
+// (docs/formulation.md, "Objects in line"), and so is what lies ahead of it where it stands
+// ("Objects ahead of a standing ego").
 
 #include <array>
 #include <optional>
@@ -41,6 +42,11 @@ struct SafetySettings {
   /// freed from it biasing moved a crawling ego toward a free oncoming lane, where it could not
   /// get back in time for the next oncoming car (README, "Why biasing gains so little here").
   double in_line_min_speed = 3.0;
+  /// A stage planned slower than this [m/s] has the ego standing: an object ahead of it there is
+  /// not selected (SelectObjects with StageRoom). The ego passes nothing while it stands and
+  /// cannot move sideways, so such stages would only pull the place where it stops sideways —
+  /// braking for a zebra, biasing steered away from the pedestrians about to cross in front.
+  double standing_speed = 0.1;
 
   const LateralSafety& For(ObjectClass c) const { return lateral[static_cast<int>(c)]; }
   LateralSafety& For(ObjectClass c) { return lateral[static_cast<int>(c)]; }
@@ -64,6 +70,8 @@ struct StageRoom {
 /// not selected there: it overlaps the ego's footprint laterally at every e in [e_min, e_max],
 /// so f_s of it is ~0 whatever the ego does, and its bound s ≤ s_lon would hold the one safety
 /// variable below every object beside the ego, leaving no lateral reason to keep clear of them.
+/// At a stage planned slower than `safety.standing_speed`, an object ahead (d_lon > 0) is not
+/// selected either; one beside the standing ego still is.
 std::vector<StageSelection> SelectObjects(const std::vector<ReferencePose>& refs, const EgoFootprint& ego,
                                           const std::vector<PredictedObject>& objects,
                                           const SafetySettings& safety, double s_target,

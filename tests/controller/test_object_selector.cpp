@@ -93,6 +93,33 @@ TEST_CASE("At speed, a road user the ego cannot get beside within its tube is no
   CHECK(select(-0.7, 0.7, 3.0).left_object == -1);
 }
 
+TEST_CASE("Where the ego is planned to stand, what is ahead of it is not selected; what is beside it is") {
+  // A pedestrian 1.75 m ahead, 0.25 m left of the footprint (about to cross in front), and one
+  // beside it on the right (gap 0.35 m).
+  SafetySettings safety;
+  const std::vector<ReferencePose> refs(2, kOrigin);
+  auto object = [](const char* id, OrientedBox b) {
+    return PredictedObject{id, ObjectClass::kPedestrian, std::vector<OrientedBox>(2, b)};
+  };
+  const std::vector<PredictedObject> objects = {object("ahead", Box(5.0, 1.5, 0.0, 0.5, 0.5)),
+                                                object("beside", Box(1.0, -1.6, 0.0, 0.5, 0.5))};
+  auto select = [&](double v) {
+    const std::vector<StageRoom> room(2, StageRoom{-0.7, 0.7, v});
+    return SelectObjects(refs, kEgo, objects, safety, 1.0, &room)[0];
+  };
+  const StageSelection standing = select(0.0);
+  CHECK(standing.left_object == -1);
+  CHECK(standing.right_object == 1);
+  REQUIRE(standing.right);
+  CHECK(standing.right->d_ref == Approx(0.35));
+  // Moving, however slowly, the ego will pass it: selected, as without room (the paper's rule).
+  const StageSelection creeping = select(safety.standing_speed);
+  CHECK(creeping.left_object == 0);
+  REQUIRE(creeping.left);
+  CHECK(creeping.left->d_ref == Approx(0.25));
+  CHECK(SelectObjects(refs, kEgo, objects, safety, 1.0)[0].left_object == 0);
+}
+
 TEST_CASE("Object class names round-trip and unknown classes are refused") {
   for (ObjectClass c : kObjectClasses) CHECK(ObjectClassFromString(ToString(c)) == c);
   CHECK_THROWS_WITH(ObjectClassFromString("dragon"), Catch::Contains("dragon"));
