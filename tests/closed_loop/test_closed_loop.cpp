@@ -22,9 +22,12 @@
 //     tube (≤ 0.05 m);
 //   - followed closely by a car (follow_oncoming): biasing still moves the ego away from an
 //     oncoming car; with in-line road users selected at every speed (the paper's rule) the
-//     follower's longitudinal term holds s and it does not.
+//     follower's longitudinal term holds s and it does not;
+//   - crossing_pedestrian: both variants stop before the zebra and drive on; with biasing the
+//     standing ego points along its lane (< 0.1 rad) within 0.4 m of the reference.
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 
@@ -38,6 +41,7 @@
 #include "scenario_yaml.h"
 #include "sumo_run.h"
 #include "text_format.h"
+#include "tracking_error.h"
 
 using namespace clearance;
 using namespace clearance::sim;
@@ -177,6 +181,18 @@ TEST_CASE("closed loop: crossing_pedestrian", "[closed_loop]") {
     CHECK(min_speed < 0.1);
     CHECK(r->result.record.steps.back().ego(kX) > 205.0);  // and drives on afterwards
   }
+  // Standing at the zebra, the ego points along its lane: biasing does not steer it away from
+  // the pedestrians about to cross in front while it brakes (0.19 rad off and 0.52 m aside when
+  // objects ahead of the standing ego were selected; 0.05 rad and 0.30 m now, 0 nominal).
+  double worst_heading = 0.0, worst_offset = 0.0;
+  for (const StepRecord& st : on.result.record.steps) {
+    if (st.speed >= 0.1) continue;
+    worst_heading = std::max(worst_heading, std::abs(WrapAngle(st.ego(kTheta) - st.reference.theta)));
+    worst_offset = std::max(worst_offset, std::abs(st.e_lat));
+  }
+  CAPTURE(worst_heading, worst_offset);
+  CHECK(worst_heading < 0.1);
+  CHECK(worst_offset < 0.4);
 }
 
 TEST_CASE("closed loop: grid_traffic", "[closed_loop]") { CheckScenario("grid_traffic"); }
