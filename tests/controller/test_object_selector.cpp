@@ -14,6 +14,19 @@ OrientedBox Box(double x, double y, double heading, double length, double width)
   return {x, y, heading, length, width};
 }
 
+// An object standing at `b` for `stages` stages.
+PredictedObject Standing(const char* id, ObjectClass c, OrientedBox b, size_t stages) {
+  return PredictedObject{id, c, std::vector<OrientedBox>(stages, b)};
+}
+
+// The selection at stage 0 of two stages on kOrigin, given each stage's tube and planned speed.
+StageSelection SelectWithRoom(const std::vector<PredictedObject>& objects, const SafetySettings& safety,
+                              double e_min, double e_max, double v) {
+  const std::vector<ReferencePose> refs(2, kOrigin);
+  const std::vector<StageRoom> room(2, StageRoom{e_min, e_max, v});
+  return SelectObjects(refs, kEgo, objects, safety, 1.0, &room)[0];
+}
+
 }  // namespace
 
 TEST_CASE("The most constraining object per side is selected - far ones dropped") {
@@ -21,9 +34,7 @@ TEST_CASE("The most constraining object per side is selected - far ones dropped"
   safety.For(ObjectClass::kPedestrian) = LateralSafety{3.0, 1.2};
   safety.For(ObjectClass::kStatic) = LateralSafety{3.0, 0.5};
   const std::vector<ReferencePose> refs(3, kOrigin);
-  auto object = [](const char* id, ObjectClass c, OrientedBox b) {
-    return PredictedObject{id, c, std::vector<OrientedBox>(3, b)};
-  };
+  auto object = [](const char* id, ObjectClass c, OrientedBox b) { return Standing(id, c, b, 3); };
   const std::vector<PredictedObject> objects = {
       // Pedestrian 1.0 m left: f_s = 1/(1+e^{0.6}) = 0.354.
       object("ped", ObjectClass::kPedestrian, Box(0.0, 2.5, 0.0, 1.0, 1.0)),
@@ -66,15 +77,10 @@ TEST_CASE("At speed, a road user the ego cannot get beside within its tube is no
   // f_s(-1.6) ≈ 0, so it would cap s at its s_lon. An oncoming car 1.4 m to the right.
   SafetySettings safety;
   const std::vector<ReferencePose> refs(2, kOrigin);
-  auto object = [](const char* id, OrientedBox b) {
-    return PredictedObject{id, ObjectClass::kCar, std::vector<OrientedBox>(2, b)};
-  };
-  const std::vector<PredictedObject> objects = {object("leader", Box(8.25, 0.3, 0.0, 4.5, 1.8)),
-                                                object("oncoming", Box(0.0, -3.3, 3.14159265, 4.5, 1.8))};
-  auto select = [&](double e_min, double e_max, double v) {
-    const std::vector<StageRoom> room(2, StageRoom{e_min, e_max, v});
-    return SelectObjects(refs, kEgo, objects, safety, 1.0, &room)[0];
-  };
+  const std::vector<PredictedObject> objects = {
+      Standing("leader", ObjectClass::kCar, Box(8.25, 0.3, 0.0, 4.5, 1.8), 2),
+      Standing("oncoming", ObjectClass::kCar, Box(0.0, -3.3, 3.14159265, 4.5, 1.8), 2)};
+  auto select = [&](double e_min, double e_max, double v) { return SelectWithRoom(objects, safety, e_min, e_max, v); };
   // Without room (the paper's rule) the leader is the left side's object.
   const StageSelection plain = SelectObjects(refs, kEgo, objects, safety, 1.0)[0];
   CHECK(plain.left_object == 0);
@@ -98,15 +104,10 @@ TEST_CASE("Where the ego is planned to stand, what is ahead of it is not selecte
   // beside it on the right (gap 0.35 m).
   SafetySettings safety;
   const std::vector<ReferencePose> refs(2, kOrigin);
-  auto object = [](const char* id, OrientedBox b) {
-    return PredictedObject{id, ObjectClass::kPedestrian, std::vector<OrientedBox>(2, b)};
-  };
-  const std::vector<PredictedObject> objects = {object("ahead", Box(5.0, 1.5, 0.0, 0.5, 0.5)),
-                                                object("beside", Box(1.0, -1.6, 0.0, 0.5, 0.5))};
-  auto select = [&](double v) {
-    const std::vector<StageRoom> room(2, StageRoom{-0.7, 0.7, v});
-    return SelectObjects(refs, kEgo, objects, safety, 1.0, &room)[0];
-  };
+  const std::vector<PredictedObject> objects = {
+      Standing("ahead", ObjectClass::kPedestrian, Box(5.0, 1.5, 0.0, 0.5, 0.5), 2),
+      Standing("beside", ObjectClass::kPedestrian, Box(1.0, -1.6, 0.0, 0.5, 0.5), 2)};
+  auto select = [&](double v) { return SelectWithRoom(objects, safety, -0.7, 0.7, v); };
   const StageSelection standing = select(0.0);
   CHECK(standing.left_object == -1);
   CHECK(standing.right_object == 1);
