@@ -113,7 +113,8 @@ TEST_CASE("report.html: sections, sortable tables, the inline histogram, links t
   CHECK(html.rfind("<!DOCTYPE html>", 0) == 0);
   CHECK(html.find("<title>Suite html&lt;&amp;&gt;</title>") != std::string::npos);
   for (const char* id : {"id=\"histogram\"", "id=\"by-class\"", "id=\"pairs\"", "id=\"safety-table\"",
-                         "id=\"solver-table\"", "id=\"runs-table\"", "id=\"scenarios\"", "id=\"failed\""}) {
+                         "id=\"solver-table\"", "id=\"runs-table\"", "id=\"scenarios\"", "id=\"failed\"",
+                         "id=\"median-gain\""}) {
     CAPTURE(id);
     CHECK(html.find(id) != std::string::npos);
   }

@@ -164,6 +164,15 @@ TEST_CASE("a suite directory is rebuilt into CSVs, summary, histogram and report
   CHECK(md.find("**0 got worse with biasing by more than 0.05 m.**") != std::string::npos);
   CHECK(j["paired_passes"]["matched"] == 3);
   CHECK(j["paired_passes"]["by_class"]["car"]["worst_delta"].get<double>() == Approx(0.2));
+  // Median gain 1.485 − 1.085 = 0.4; paired Δ 0.5, 0.8, 0.2 with median 0.5; the intervals come
+  // from resampling the three scenarios, so they stay within the scenarios' own figures.
+  CHECK(j["median_gain"]["scenarios"] == 3);
+  CHECK(j["median_gain"]["suite_median"]["estimate"].get<double>() == Approx(0.4));
+  CHECK(j["median_gain"]["paired_median"]["estimate"].get<double>() == Approx(0.5));
+  CHECK(j["median_gain"]["paired_median"]["lo"].get<double>() >= 0.2 - 1e-9);
+  CHECK(j["median_gain"]["paired_median"]["hi"].get<double>() <= 0.8 + 1e-9);
+  CHECK(md.find("Median gain, biasing − nominal: +0.400 m (95 % bootstrap interval ") != std::string::npos);
+  CHECK(md.find("Median Δ: +0.500 m (95 % bootstrap interval ") != std::string::npos);
   CHECK(fs::exists(d / "histogram.svg"));
   if (png_error.empty()) {
     CHECK(Read(d / "histogram.png").substr(1, 3) == "PNG");
