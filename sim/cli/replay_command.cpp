@@ -62,7 +62,7 @@ void AddReplayCommand(CLI::App& app, Runner* run) {
       const fs::path trajectories = dir / "trajectories.csv";
       if (!fs::exists(trajectories)) {
         throw InputError(fmt::format("{}: no trajectories.csv: not a run directory, or written by a clearance "
-                                     "that did not record trajectories (run the scenario again)",
+                                     "that did not record trajectories, or run with --no-trajectories (run the scenario again)",
                                      opt->run_dir));
       }
       const Scenario scenario = LoadScenarioFile((dir / "scenario.yaml").string());

@@ -1,8 +1,8 @@
 // `clearance run SCENARIO [--biasing on|off] [--speed-from-safety on|off] [--solver NAME] [--seed N] [--out DIR] [--overwrite]
 //                         [--record-problems DIR] [--profile] [--thresholds FILE]
-//                         [--fail-on GROUP,...] [--gui] [--gui-delay S] [--gui-screenshot T ...]`
+//                         [--fail-on GROUP,...] [--no-trajectories] [--gui] [--gui-delay S] [--gui-screenshot T ...]`
 // Runs one scenario in closed loop with SUMO and writes into DIR: summary.json,
-// timeseries.csv, trajectories.csv, profile.json (deterministic), timing.json, timing.csv
+// timeseries.csv, trajectories.csv (not with --no-trajectories), profile.json (deterministic), timing.json, timing.csv
 // (wall clock), scenario.yaml (the fully resolved configuration), figure.svg, profile.svg and
 // the marker .clearance-run listing them. DIR must not exist, be empty, or (with --overwrite) be
 // an earlier run's directory holding nothing but what that run wrote (common/output_dir.h);
@@ -138,6 +138,7 @@ void AddRunCommand(CLI::App& app, Runner* run) {
     std::string thresholds;
     std::string fail_on;
     bool overwrite = false;
+    bool no_trajectories = false;
     bool gui = false;
     double gui_delay = 0.0;
     std::vector<double> gui_screenshots;
@@ -155,6 +156,8 @@ void AddRunCommand(CLI::App& app, Runner* run) {
   cmd->add_option("--seed", opt->seed, "SUMO seed, 0..2147483647 (default: the scenario's)")->check(CLI::Range(0LL, 2147483647LL));
   cmd->add_option("--out", opt->out, "Output directory (default: results/<name>_biasing_<on|off>): new or empty");
   cmd->add_flag("--overwrite", opt->overwrite, "Replace an earlier run in --out (only the files that run wrote)");
+  cmd->add_flag("--no-trajectories", opt->no_trajectories,
+                "Do not write trajectories.csv (every agent at every step, ~50 MB a city drive; `clearance replay` needs it)");
   cmd->add_option("--record-problems", opt->record_problems, "Write every step's problem file here");
   cmd->add_flag("--profile", opt->profile, "Print wall time per simulated second by part of the loop");
   cmd->add_option("--thresholds", opt->thresholds, "Thresholds file (YAML) with the check limits (docs/outputs.md)");
@@ -218,7 +221,7 @@ void AddRunCommand(CLI::App& app, Runner* run) {
       WriteProfileSvg((tmp.path / "profile.svg").string(), {ComputeRunProfile(result.record, metrics)},
                       fmt::format("{} — lateral profile, biasing {}", scenario.name,
                                   scenario.controller.biasing.enabled ? "on" : "off"));
-      WriteRunOutputs(tmp.path.string(), result.record, summary);
+      WriteRunOutputs(tmp.path.string(), result.record, summary, !opt->no_trajectories);
 
       for (const GuiScreenshot& shot : world.gui.screenshots) {
         if (!fs::exists(shot.path)) {

@@ -1,7 +1,7 @@
 // `clearance suite SUITE [--out DIR] [-j N] [--shard I/N] [--solver NAME] [--speed-from-safety on|off]
 //                        [--timeout S]
 //                        [--slurm [--tasks N] [--partition P]] [--no-report] [--no-progress] [--list]
-//                        [--resume] [--thresholds FILE]`
+//                        [--resume] [--thresholds FILE] [--no-trajectories]`
 // Runs a scenario suite (docs/suites.md): every scenario nominal and biasing on the same seed,
 // each run a `clearance run` child process, N at a time. Exit status 0 when every run
 // succeeded, 1 when any failed (each is recorded with its error; the suite goes on), 2 on bad
@@ -71,6 +71,7 @@ void AddSuiteCommand(CLI::App& app, Runner* run) {
     bool no_progress = false;
     bool list = false;
     bool resume = false;
+    bool no_trajectories = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("suite", "Run a scenario suite (nominal and biasing), in parallel or on Slurm");
@@ -94,6 +95,8 @@ void AddSuiteCommand(CLI::App& app, Runner* run) {
   cmd->add_option("--partition", opt->partition, "Slurm partition (default: the cluster's default)");
   cmd->add_flag("--no-report", opt->no_report, "Do not rebuild the report at the end");
   cmd->add_flag("--resume", opt->resume, "Keep the runs an interrupted suite finished; run only the missing and failed ones");
+  cmd->add_flag("--no-trajectories", opt->no_trajectories,
+                "No run writes trajectories.csv (the city suite: 6.5 GB with them, 0.2 GB without)");
   cmd->add_flag("--no-progress", opt->no_progress, "No progress line");
   cmd->add_flag("--list", opt->list, "Print the scenarios (index, name, seed, agents, target speed, duration) and exit");
   cmd->callback([run, opt] {
@@ -123,6 +126,7 @@ void AddSuiteCommand(CLI::App& app, Runner* run) {
         LoadThresholds(opt->thresholds);  // bad input is refused here, not in every run
         o.run_args.insert(o.run_args.end(), {"--thresholds", fs::absolute(opt->thresholds).string()});
       }
+      if (opt->no_trajectories) o.run_args.push_back("--no-trajectories");
       o.timeout = opt->timeout;
       o.progress = !opt->no_progress;
       o.report = !opt->no_report;

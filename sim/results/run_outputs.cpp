@@ -46,13 +46,14 @@ std::string TimingCsv(const RunRecord& record) {
   return out;
 }
 
-void WriteRunOutputs(const std::string& dir, const RunRecord& record, const RunSummary& summary) {
+void WriteRunOutputs(const std::string& dir, const RunRecord& record, const RunSummary& summary,
+                     bool trajectories) {
   CreateDirectories(dir, "output directory");
   const std::filesystem::path d(dir);
   WriteFileAtomic((d / "timeseries.csv").string(), TimeseriesCsv(record));
   WriteFileAtomic((d / "measured.csv").string(), MeasuredCsv(record));
   WriteFileAtomic((d / "timing.csv").string(), TimingCsv(record));
-  WriteFileAtomic((d / "trajectories.csv").string(), TrajectoriesCsv(TrajectoryFrames(record)));
+  if (trajectories) WriteFileAtomic((d / "trajectories.csv").string(), TrajectoriesCsv(TrajectoryFrames(record)));
   if (record.route_centreline.size() >= 2) {
     WriteFileAtomic((d / "profile.json").string(), DumpJson(RunProfileToJson(ComputeRunProfile(record, summary.metrics))));
   }

@@ -31,7 +31,10 @@ std::string MeasuredCsv(const RunRecord& record);
 std::string TimingCsv(const RunRecord& record);
 
 /// Writes the files above into `dir` (created if missing), summary.json last: its
-/// presence marks a complete run directory. IoError if `dir` cannot be created or written.
-void WriteRunOutputs(const std::string& dir, const RunRecord& record, const RunSummary& summary);
+/// presence marks a complete run directory; trajectories.csv only with `trajectories` (it holds
+/// every agent at every step: ~50 MB for a city drive). IoError if `dir` cannot be created or
+/// written.
+void WriteRunOutputs(const std::string& dir, const RunRecord& record, const RunSummary& summary,
+                     bool trajectories = true);
 
 }  // namespace clearance::sim

@@ -2,6 +2,7 @@
 #  - a run writes summary.json, timeseries.csv, timing.json, timing.csv, scenario.yaml and
 #    figure.svg, and nothing else is left beside the output directory;
 #  - the same scenario and seed give byte-identical summary.json and timeseries.csv;
+#  - --no-trajectories leaves out trajectories.csv and nothing else;
 #  - the resolved scenario.yaml runs again to the same summary;
 #  - --record-problems writes step files that `clearance solve` accepts;
 #  - bad input: exit status 2, a message naming the file and field, no output directory.
@@ -37,6 +38,20 @@ foreach(f summary.json timeseries.csv)
   execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/run1/${f} ${WORK}/run2/${f} RESULT_VARIABLE diff)
   if(NOT diff EQUAL 0)
     message(FATAL_ERROR "${f} differs between two runs of the same scenario and seed")
+  endif()
+endforeach()
+# --no-trajectories: the same run without trajectories.csv, every other data file the same.
+run_clearance(rc err run ${WORK}/short.yaml --biasing on --seed 3 --out ${WORK}/lean --no-trajectories)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "run with --no-trajectories failed (${rc}): ${err}")
+endif()
+if(EXISTS ${WORK}/lean/trajectories.csv OR NOT EXISTS ${WORK}/run1/trajectories.csv)
+  message(FATAL_ERROR "trajectories.csv: written with --no-trajectories, or not without it")
+endif()
+foreach(f summary.json timeseries.csv measured.csv profile.json)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/run1/${f} ${WORK}/lean/${f} RESULT_VARIABLE diff)
+  if(NOT diff EQUAL 0)
+    message(FATAL_ERROR "${f} differs with --no-trajectories")
   endif()
 endforeach()
 file(GLOB leftovers ${WORK}/*.tmp-* ${WORK}/*.old-*)

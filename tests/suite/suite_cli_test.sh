@@ -1,7 +1,7 @@
 #!/bin/sh
 # End-to-end with the real binary (SUMO): `clearance suite` locally, the same suite as two
-# shards in two directories merged by `clearance report` (and -j 1 against -j 2), byte-identical
-# deterministic files; the CI-suite regression claims;
+# shards in two directories merged by `clearance report` (and -j 1 against -j 2, one shard with
+# --no-trajectories), byte-identical deterministic files; the CI-suite regression claims;
 # and the bad-input contract (exit 2, message naming the problem).
 #
 # usage: suite_cli_test.sh CLEARANCE SUITE WORK
@@ -16,10 +16,13 @@ fail() { echo "FAIL: $*"; exit 1; }
 set +e
 "$CLEARANCE" suite "$SUITE" --out "$WORK/all" -j 1 --no-progress; rc_all=$?
 "$CLEARANCE" suite "$SUITE" --out "$WORK/a" --shard 0/2 -j 2 --no-progress; rc_a=$?
-"$CLEARANCE" suite "$SUITE" --out "$WORK/b" --shard 1/2 -j 2 --no-progress; rc_b=$?
+"$CLEARANCE" suite "$SUITE" --out "$WORK/b" --shard 1/2 -j 2 --no-progress --no-trajectories; rc_b=$?
 set -e
 [ $rc_all -le 1 ] && [ $rc_a -le 1 ] && [ $rc_b -le 1 ] || fail "suite exit codes $rc_all $rc_a $rc_b"
 [ ! -f "$WORK/a/summary.json" ] || fail "a shard wrote a report on its own"
+# Shard b ran without trajectories.csv (--no-trajectories reaches every run), a with them.
+ls "$WORK"/a/runs/*/nominal/trajectories.csv > /dev/null || fail "shard a wrote no trajectories.csv"
+! ls "$WORK"/b/runs/*/*/trajectories.csv > /dev/null 2>&1 || fail "--no-trajectories: shard b wrote trajectories.csv"
 "$CLEARANCE" report "$WORK/a" "$WORK/b" --out "$WORK/merged"
 for f in summary.json clearance_nominal.csv clearance_biasing.csv passes.csv histogram.svg; do
   cmp "$WORK/all/$f" "$WORK/merged/$f" || fail "$f differs between the single and the merged shard run"
