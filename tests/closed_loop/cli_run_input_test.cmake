@@ -5,7 +5,8 @@
 #  1e400; scenario: duration 1e10 and 0.01 (shorter than one control step), seed 2^31, speeds
 #  beyond 100 m/s, agent ids that would break SUMO's XML; SUMO: an ego it cannot insert (named
 #  ego.start_pos / ego.start_speed, SUMO's reason in the message), a map it refuses.
-# And the largest seed the docs allow runs.
+# And the largest seed the docs allow runs, as does a generated route from a seed whose walks
+# mostly dead-end.
 # -DCLEARANCE=<binary> -DMAPS=<maps dir> -DWORK=<scratch dir>
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -96,4 +97,15 @@ endif()
 file(READ ${WORK}/seed_max/summary.json summary)
 if(NOT summary MATCHES "\"seed\": 2147483647" OR NOT summary MATCHES "\"steps\": 1,")
   message(FATAL_ERROR "seed 2147483647: summary.json: ${summary}")
+endif()
+
+# A generated route on Braunschweig from a seed whose walks dead-end often (one in ten seeds
+# found no 1000 m route in 500 draws; each draw is cheap, so 5000 are allowed): it runs.
+file(WRITE ${WORK}/rare_route.yaml
+     "version: 1\nmap: ${MAPS}/braunschweig.net.xml\nduration: 0.05\nseed: 43696\n"
+     "ego: {random_route: {length: 1000}, start_pos: 10, start_speed: 0, target_speed: 8}\n")
+execute_process(COMMAND ${CLEARANCE} run ${WORK}/rare_route.yaml --out ${WORK}/rare_route --no-trajectories
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "random route from seed 43696 on Braunschweig: exit ${rc}: ${err}")
 endif()
