@@ -23,7 +23,7 @@ struct RandomRouteRequest {
   std::uint32_t seed = 1;
   LanePlanOptions lanes;           ///< how the lane plan will drive it
   int attempts = 5000;             ///< walks drawn before giving up (on Braunschweig, 4 of 41 seeds
-                                   ///< found no 1000 m walk in 500; a draw costs ~0.4 ms)
+                                   ///< found no 1000 m walk in 500; with 5000 each does, in ~2 s)
   /// Turns are taken only through a junction path (its internal lane, or the two SUMO splits it
   /// into at an internal junction) whose tightest radius is at least this [m]: the largest
   /// heading change within `turn_window` of arc length (corners where the path meets the two
