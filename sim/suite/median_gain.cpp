@@ -17,11 +17,6 @@ struct Unit {
   std::vector<double> nominal, biasing, deltas;
 };
 
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return Percentile(v, 0.5);
-}
-
 // Medians over the units listed in `pick` (with repetition): suite gain and paired Δ.
 std::pair<double, double> Gains(const std::vector<Unit>& units, const std::vector<size_t>& pick) {
   std::vector<double> n, b, d;
@@ -30,7 +25,8 @@ std::pair<double, double> Gains(const std::vector<Unit>& units, const std::vecto
     b.insert(b.end(), units[i].biasing.begin(), units[i].biasing.end());
     d.insert(d.end(), units[i].deltas.begin(), units[i].deltas.end());
   }
-  return {Median(std::move(b)) - Median(std::move(n)), Median(std::move(d))};
+  return {ComputeClearanceStats(std::move(b)).median - ComputeClearanceStats(std::move(n)).median,
+          ComputeClearanceStats(std::move(d)).median};
 }
 
 // The interval of the resampled values that are finite (a resample may hold no pass of a variant).
