@@ -50,6 +50,7 @@ std::vector<TubeBounds> BuildTube(const std::vector<ReferencePose>& refs, const 
   const double m = settings.object_margin;
   std::vector<TubeBounds> out(refs.size());
   std::vector<BoxExtent> extents(objects.size());
+  bool left_open = true, right_open = true;  // no stage so far found the strip taken
   for (size_t k = 0; k < refs.size(); ++k) {
     const StageRoad& r = roads[k];
     auto where = [k] { return fmt::format("tube roads[{}]", k); };  // formatted for errors only
@@ -72,17 +73,18 @@ std::vector<TubeBounds> BuildTube(const std::vector<ReferencePose>& refs, const 
     }
     for (size_t i = 0; i < objects.size(); ++i) extents[i] = ExtentIn(objects[i].footprints[k], refs[k]);
 
-    // Which reach strips are free of objects near the ego at this stage.
+    // Which reach strips are free of objects near the ego at this stage and every earlier one:
+    // once taken, a strip stays closed for the rest of the horizon, so the ego never plans to
+    // move into it behind a road user predicted to clear it.
     const double lon_lo = -ego.rear_overhang - settings.reach_free_distance;
     const double lon_hi = ego.front() + settings.reach_free_distance;
-    bool left_free = true, right_free = true;
     for (const BoxExtent& e : extents) {
       if (e.lon_max < lon_lo || e.lon_min > lon_hi) continue;
-      if (r.left_strip > r.left_edge && LateralOverlap(e, r.left_edge, r.left_strip)) left_free = false;
-      if (r.right_strip < r.right_edge && LateralOverlap(e, r.right_strip, r.right_edge)) right_free = false;
+      if (r.left_strip > r.left_edge && LateralOverlap(e, r.left_edge, r.left_strip)) left_open = false;
+      if (r.right_strip < r.right_edge && LateralOverlap(e, r.right_strip, r.right_edge)) right_open = false;
     }
-    const double left = left_free ? r.left_reach : r.left_edge;
-    const double right = right_free ? r.right_reach : r.right_edge;
+    const double left = left_open ? r.left_reach : r.left_edge;
+    const double right = right_open ? r.right_reach : r.right_edge;
 
     // 1. map, 2. junction.
     double e_max = left - hw, e_min = right + hw;

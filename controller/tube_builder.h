@@ -10,7 +10,10 @@
 //
 // Per stage k (w = ego width, m = object_margin, J = junction_tube, λ_k = junction weight):
 //   1. map:       e_max = L_k − w/2,  e_min = R_k + w/2, where L_k (R_k) is the left (right) edge,
-//                 or the reach edge when the strip beyond the edge is free of objects;
+//                 or the reach edge when the strip beyond the edge is free of objects at this
+//                 stage and at every earlier one (a strip once taken stays closed: the ego does
+//                 not plan to move into a neighbouring lane behind a road user predicted to
+//                 clear it — that road user may slow down);
 //   2. junction:  e_max ← (1−λ) e_max + λ min(e_max, J),  e_min ← (1−λ) e_min + λ max(e_min, −J);
 //   3. objects:   every footprint at stage k that overlaps the ego footprint on the reference
 //                 longitudinally (lon. extent within [−rear_overhang − m, front + m]) cuts its

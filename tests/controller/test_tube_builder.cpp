@@ -96,6 +96,32 @@ TEST_CASE("tube: the reach into the neighbouring lane is withdrawn while that la
   }
 }
 
+TEST_CASE("tube: a reach strip once taken stays closed for the rest of the horizon") {
+  // A car in the neighbouring lane beside the ego, predicted to pull ahead at 24 m/s (16 m/s
+  // faster than the ego): from stage 12 on its rear is more than 10 m ahead of the ego's front,
+  // so stage by stage the strip would be free again. The ego must not plan to move in behind
+  // it (if it slows, the plan leaves the tube), so the reach stays withdrawn at every stage.
+  PredictedObject car = Still("pulling_ahead", 0.0, -3.2);
+  for (int k = 0; k <= kN; ++k) car.footprints[k].x = 6.0 + 24.0 * 0.05 * k;
+  for (int k = 0; k <= kN; ++k) {
+    const double rear = car.footprints[k].x - 2.0, ego_front = 0.4 * k + 3.426;
+    if (k >= 12) REQUIRE(rear > ego_front + 10.0);  // free at this stage on its own
+  }
+  const auto tube = BuildTube(Refs(), Roads(), kEgo, {car}, TubeSettings{});
+  for (int k = 0; k <= kN; ++k) {
+    CAPTURE(k);
+    CHECK(tube[k].e_min == Approx(-1.6 + 0.865).margin(1e-12));
+  }
+  // The same car arriving late (free until stage 10, taken after): open before, closed after.
+  PredictedObject late = Still("arriving", 0.0, -3.2);
+  for (int k = 0; k <= kN; ++k) late.footprints[k].x = 0.4 * k + 3.426 + 10.0 + 2.0 + 0.5 * (10 - k) - 0.25;
+  const auto t2 = BuildTube(Refs(), Roads(), kEgo, {late}, TubeSettings{});
+  for (int k = 0; k <= kN; ++k) {
+    CAPTURE(k);
+    CHECK(t2[k].e_min == Approx(k < 10 ? -2.1 + 0.865 : -1.6 + 0.865).margin(1e-12));
+  }
+}
+
 TEST_CASE("tube: inside a junction it is ±junction_tube, with a smooth weight before") {
   TubeSettings s;
   s.junction_tube = 0.3;
