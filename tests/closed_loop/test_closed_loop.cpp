@@ -339,6 +339,33 @@ TEST_CASE("closed loop: grid_traffic with a steering-rate bound of 0.05 1/(m s) 
   CHECK(r.result.solver_failures == 0);
 }
 
+TEST_CASE("closed loop: the city bases' safety functions keep further from a car passing at 1.7 m", "[closed_loop]") {
+  // The city suite's drives pass most road users at 1.4-2.1 m, where the default f_s is nearly
+  // s_target; the city bases shape it for that range (README, "Safety functions for the city").
+  // On the street: the oncoming car passes at 1.735 m without biasing, 1.774 m with the default
+  // safety functions.
+  const Scenario city = LoadScenarioFile(CLEARANCE_SOURCE_DIR "/scenarios/city_braunschweig.yaml");
+  for (const char* other : {"city_braunschweig_lefthand.yaml", "city_acosta.yaml", "city_acosta_lefthand.yaml"}) {
+    CAPTURE(other);
+    const Scenario o = LoadScenarioFile(std::string(CLEARANCE_SOURCE_DIR "/scenarios/") + other);
+    for (ObjectClass c : kObjectClasses) {
+      CHECK(o.controller.safety.For(c).a == city.controller.safety.For(c).a);
+      CHECK(o.controller.safety.For(c).b == city.controller.safety.For(c).b);
+    }
+  }
+  const Run off = RunScenario("follow_oncoming", false);
+  const Run on = RunScenario("follow_oncoming", true);
+  Scenario shaped = LoadNamed("follow_oncoming");
+  shaped.controller.safety.lateral = city.controller.safety.lateral;
+  const Run with_city = RunConfigured(shaped);
+  CheckSafeRun(with_city, "biasing on, the city's safety functions");
+  const double c_off = PassOf(off.metrics, "oncoming").clearance;
+  const double c_on = PassOf(on.metrics, "oncoming").clearance;
+  const double c_city = PassOf(with_city.metrics, "oncoming").clearance;
+  CAPTURE(c_off, c_on, c_city);
+  CHECK(c_city >= c_on + 0.25);  // measured 2.181 against 1.774 m
+}
+
 TEST_CASE("closed loop: followed closely, biasing still keeps clear of an oncoming car", "[closed_loop]") {
   const Run off = RunScenario("follow_oncoming", false);
   const Run on = RunScenario("follow_oncoming", true);
