@@ -353,16 +353,14 @@ TEST_CASE("closed loop: the city bases' safety functions keep further from a car
       CHECK(o.controller.safety.For(c).b == city.controller.safety.For(c).b);
     }
   }
-  const Run off = RunScenario("follow_oncoming", false);
   const Run on = RunScenario("follow_oncoming", true);
   Scenario shaped = LoadNamed("follow_oncoming");
   shaped.controller.safety.lateral = city.controller.safety.lateral;
   const Run with_city = RunConfigured(shaped);
   CheckSafeRun(with_city, "biasing on, the city's safety functions");
-  const double c_off = PassOf(off.metrics, "oncoming").clearance;
   const double c_on = PassOf(on.metrics, "oncoming").clearance;
   const double c_city = PassOf(with_city.metrics, "oncoming").clearance;
-  CAPTURE(c_off, c_on, c_city);
+  CAPTURE(c_on, c_city);
   CHECK(c_city >= c_on + 0.25);  // measured 2.181 against 1.774 m
 }
 
